@@ -1,0 +1,95 @@
+//! `roche info`: what is in a run directory or a NetCDF file, in words.
+
+use std::path::Path;
+use std::process::ExitCode;
+
+use roche_io::{FigureValue, Series, describe, read_summary};
+
+use crate::Failure;
+
+/// Prints a description of a run directory (scene, snapshots, series, headline figures,
+/// plots) or of one `.nc` file (dimensions, variables with units and ranges, attributes).
+pub fn info_command(path: &Path) -> Result<ExitCode, Failure> {
+    let user = |e: roche_io::IoError| Failure::User(e.to_string());
+    if path.is_file() {
+        print!("{}", describe(path).map_err(user)?);
+        return Ok(ExitCode::SUCCESS);
+    }
+    if !path.is_dir() {
+        return Err(Failure::User(format!(
+            "{}: no such run directory or file",
+            path.display()
+        )));
+    }
+    println!("run directory {}", path.display());
+    let scene = path.join("scene.toml");
+    match std::fs::read_to_string(&scene) {
+        Ok(text) => {
+            let field = |key: &str| {
+                text.lines()
+                    .find_map(|l| {
+                        l.strip_prefix(&format!("{key} = "))
+                            .map(|v| v.trim_matches('"').to_owned())
+                    })
+                    .unwrap_or_default()
+            };
+            println!("  scene: {} ({})", field("name"), field("description"));
+        }
+        Err(_) => println!("  no scene.toml: this does not look like a roche run directory"),
+    }
+    let mut snaps: Vec<String> = std::fs::read_dir(path)
+        .map_err(|e| Failure::User(format!("{}: cannot list: {e}", path.display())))?
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .collect();
+    snaps.sort();
+    let pngs: Vec<&String> = snaps.iter().filter(|n| n.ends_with(".png")).collect();
+    let nc: Vec<&String> = snaps
+        .iter()
+        .filter(|n| n.starts_with("snap-") && n.ends_with(".nc"))
+        .collect();
+    match (nc.first(), nc.last()) {
+        (Some(a), Some(b)) => println!("  {} snapshots: {a} … {b}", nc.len()),
+        _ => println!("  no snapshots"),
+    }
+    if let Ok(series) = Series::read(&path.join("series.nc")) {
+        if let (Some(t0), Some(t1)) = (series.time.first(), series.time.last()) {
+            println!(
+                "  series.nc: {} samples of mass, momentum, angular momentum and dissipation rate, t = {t0} … {t1}",
+                series.time.len()
+            );
+        }
+    }
+    if let Ok(summary) = read_summary(&path.join("summary.json")) {
+        println!("  summary.json:");
+        for f in &summary.entries {
+            println!("    {:<30} {} {}", f.name, format_value(&f.value), f.units);
+        }
+    }
+    if !pngs.is_empty() {
+        println!(
+            "  plots: {}",
+            pngs.iter()
+                .map(|s| s.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// A figure's value for a terminal: numbers to 6 significant figures.
+pub fn format_value(value: &FigureValue) -> String {
+    match value {
+        FigureValue::Number(x) => format!("{x:.6e}"),
+        FigureValue::Numbers(xs) => format!(
+            "[{}]",
+            xs.iter()
+                .map(|x| format!("{x:.4e}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        FigureValue::Text(t) => t.clone(),
+        FigureValue::Integer(k) => k.to_string(),
+    }
+}

@@ -1,0 +1,143 @@
+//! `roche`: run a scene, validate the solvers against known answers, inspect outputs.
+//!
+//! Exit status: 0 success; 1 a validation target was missed; 2 a user error (bad scene,
+//! bad arguments, unwritable output), reported before any work starts; 3 a numerical failure
+//! during a run (the last good snapshot is kept).
+
+mod info;
+mod plots;
+mod ring_analysis;
+mod run;
+mod validate;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(
+    name = "roche",
+    version,
+    about = "Accretion disks in close binaries: SPH and grid solvers"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a scene and write its run directory (snapshots, series, summary, plots).
+    Run {
+        /// The scene file (TOML).
+        scene: PathBuf,
+        /// Run directory (default: the scene's output.dir, or runs/<name>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Override a scene key, e.g. --set sph.h=0.005 (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+    },
+    /// Validate a scene and print it with every default filled in.
+    Check {
+        /// The scene file (TOML).
+        scene: PathBuf,
+        /// Override a scene key (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+    },
+    /// Run validation problems and compare their figures with their targets.
+    Validate {
+        /// Problems to run (default: all). Known: ring-spreading, ring-spreading-monaghan.
+        names: Vec<String>,
+        /// Write the figures as JSON to this file.
+        #[arg(long)]
+        json: Option<PathBuf>,
+        /// The reduced size the test suite uses.
+        #[arg(long)]
+        quick: bool,
+        /// Folder for the problems' run directories.
+        #[arg(long, default_value = "runs/validate")]
+        out: PathBuf,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+    },
+    /// Describe a run directory or a NetCDF file in words.
+    Info {
+        /// A run directory or a .nc file.
+        path: PathBuf,
+    },
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let threads = match &cli.command {
+        Command::Run { threads, .. } | Command::Validate { threads, .. } => *threads,
+        _ => None,
+    };
+    if let Some(n) = threads {
+        if n == 0 {
+            eprintln!("error: --threads = 0 is not valid: an integer >= 1");
+            return ExitCode::from(2);
+        }
+        if let Err(e) = rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build_global()
+        {
+            eprintln!("error: cannot start {n} threads: {e}");
+            return ExitCode::from(2);
+        }
+    }
+    let result = match cli.command {
+        Command::Run {
+            scene, out, set, ..
+        } => run::run_command(&scene, out.as_deref(), &set).map(|_| ExitCode::SUCCESS),
+        Command::Check { scene, set } => run::check_command(&scene, &set),
+        Command::Validate {
+            names,
+            json,
+            quick,
+            out,
+            ..
+        } => validate::validate_command(&names, json.as_deref(), quick, &out),
+        Command::Info { path } => info::info_command(&path),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(e.exit_code())
+        }
+    }
+}
+
+/// Why a command failed, and so its exit status.
+#[derive(Debug)]
+pub enum Failure {
+    /// The user's input is wrong (scene, arguments, output location): exit 2.
+    User(String),
+    /// The run's numbers went bad: exit 3.
+    Numerical(String),
+}
+
+impl Failure {
+    fn exit_code(&self) -> u8 {
+        match self {
+            Failure::User(_) => 2,
+            Failure::Numerical(_) => 3,
+        }
+    }
+}
+
+impl std::fmt::Display for Failure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Failure::User(m) | Failure::Numerical(m) => f.write_str(m),
+        }
+    }
+}

@@ -1,0 +1,334 @@
+//! `roche run` and `roche check`: a scene from file to run directory.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::{Duration, Instant};
+
+use indicatif::{ProgressBar, ProgressStyle};
+use roche_diagnostics::conserved::{angular_momentum, linear_momentum, total_mass};
+use roche_io::{AttrValue, Format, ParticleSnapshot, Series, Summary, snapshot_file_name};
+use roche_scene::{NetcdfFormat, Scene};
+use roche_sph::Simulation;
+
+use crate::Failure;
+use crate::plots;
+use crate::ring_analysis::{self, RingSnapshot};
+
+/// Samples of the time series per run, at least (rounded up to a multiple of the snapshots).
+const SERIES_SAMPLES: usize = 200;
+
+/// What a finished run leaves behind.
+pub struct RunOutcome {
+    /// The run directory.
+    pub dir: PathBuf,
+    /// Every headline figure (also in `summary.json`).
+    pub summary: Summary,
+}
+
+/// `roche check`: validate and print the resolved scene.
+pub fn check_command(path: &Path, set: &[String]) -> Result<ExitCode, Failure> {
+    let scene = Scene::from_path(path, set).map_err(|e| Failure::User(e.to_string()))?;
+    print!("{}", scene.to_toml());
+    if let Some(nu) = scene.nominal_viscosity() {
+        println!("# nominal shear viscosity zeta c h / 8 = {nu:.6e}");
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `roche run`: read the scene, run it, print the headline figures.
+pub fn run_command(path: &Path, out: Option<&Path>, set: &[String]) -> Result<RunOutcome, Failure> {
+    let scene = Scene::from_path(path, set).map_err(|e| Failure::User(e.to_string()))?;
+    let dir = out.map_or_else(|| PathBuf::from(scene.output_dir()), Path::to_path_buf);
+    let outcome = run_scene(&scene, &path.display().to_string(), &dir, true)?;
+    println!("run directory: {}", outcome.dir.display());
+    for f in &outcome.summary.entries {
+        println!(
+            "  {:<34} {} {}",
+            f.name,
+            crate::info::format_value(&f.value),
+            f.units
+        );
+    }
+    Ok(outcome)
+}
+
+/// Runs a validated scene into `dir`. Everything that can be checked before the run is
+/// checked before the directory is created.
+pub fn run_scene(
+    scene: &Scene,
+    origin: &str,
+    dir: &Path,
+    progress: bool,
+) -> Result<RunOutcome, Failure> {
+    let format = match scene.output.format {
+        NetcdfFormat::Classic => Format::Classic64,
+        NetcdfFormat::Netcdf4 => Format::Netcdf4,
+    };
+    if !format.is_available() {
+        return Err(Failure::User(format!(
+            "{origin}: `output.format` = \"netcdf4\" is not valid in this build: \"classic\", \
+             or rebuild with `--features netcdf4`"
+        )));
+    }
+    let built = Instant::now();
+    let mut sim = Simulation::new(scene).map_err(|e| Failure::User(format!("{origin}: {e}")))?;
+    prepare_dir(dir)?;
+    let io = |e: roche_io::IoError| Failure::User(e.to_string());
+    roche_io::write_text_atomic(&dir.join("scene.toml"), &scene.to_toml()).map_err(io)?;
+
+    let meta: Vec<(String, AttrValue)> = vec![
+        ("scene".into(), AttrValue::Text(scene.name.clone())),
+        ("solver".into(), AttrValue::Text("sph".into())),
+        (
+            "description".into(),
+            AttrValue::Text(scene.description.clone()),
+        ),
+    ];
+    let n_snap = scene.run.snapshots;
+    let per_snapshot = SERIES_SAMPLES.div_ceil(n_snap);
+    let n_samples = n_snap * per_snapshot;
+    let t_end = scene.run.t_end;
+
+    let mut series = Series::default();
+    let mut impulses: Vec<[f64; 2]> = Vec::with_capacity(n_samples + 1);
+    let mut ring_snaps = Vec::with_capacity(n_snap + 1);
+    let p0 = sim.particles();
+    let momentum_scale: f64 = (0..p0.len())
+        .map(|i| p0.mass[i] * p0.vx[i].hypot(p0.vy[i]))
+        .sum();
+    record(&sim, &mut series, &mut impulses);
+    write_snapshot(&sim, dir, 0, &meta, format, &mut ring_snaps)?;
+
+    let bar = progress_bar(progress, t_end);
+    let started = Instant::now();
+    let mut last_draw = Instant::now();
+    let mut last_good = 0;
+    for j in 1..=n_samples {
+        let t = t_end * j as f64 / n_samples as f64;
+        while sim.time() < t {
+            let step = sim.step_towards(t).and_then(|r| {
+                if sim.steps() > scene.run.max_steps {
+                    Err(roche_sph::NumericalFailure {
+                        time: sim.time(),
+                        step: sim.steps(),
+                        what: format!(
+                            "run.max_steps = {} exceeded (dt = {:.3e})",
+                            scene.run.max_steps, r.dt
+                        ),
+                        particle: None,
+                    })
+                } else {
+                    Ok(r)
+                }
+            });
+            if let Err(e) = step {
+                bar.abandon();
+                series
+                    .write(&dir.join("series.nc"), &meta, format)
+                    .map_err(io)?;
+                return Err(Failure::Numerical(format!(
+                    "{e}; the last good snapshot is {}",
+                    dir.join(snapshot_file_name(last_good)).display()
+                )));
+            }
+            if last_draw.elapsed() > Duration::from_millis(200) {
+                last_draw = Instant::now();
+                let rate = sim.steps() as f64 / started.elapsed().as_secs_f64();
+                bar.set_position((sim.time() / t_end * 1000.0) as u64);
+                bar.set_message(format!(
+                    "t = {:.3}/{t_end} · {} steps · {rate:.0} steps/s",
+                    sim.time(),
+                    sim.steps()
+                ));
+            }
+        }
+        record(&sim, &mut series, &mut impulses);
+        if j % per_snapshot == 0 {
+            last_good = j / per_snapshot;
+            write_snapshot(&sim, dir, last_good, &meta, format, &mut ring_snaps)?;
+            series
+                .write(&dir.join("series.nc"), &meta, format)
+                .map_err(io)?;
+        }
+    }
+    bar.finish_and_clear();
+    let wall = started.elapsed().as_secs_f64();
+
+    let mut summary = Summary::new();
+    summary.push("scene", scene.name.as_str(), "", "scene name");
+    summary.push("solver", "sph", "", "the solver that ran");
+    summary.push("particles", sim.len() as i64, "1", "particle count");
+    summary.push(
+        "threads",
+        rayon::current_num_threads() as i64,
+        "1",
+        "worker threads",
+    );
+    summary.push("steps", sim.steps() as i64, "1", "time steps taken");
+    summary.push(
+        "wall_seconds",
+        wall,
+        "s",
+        "wall-clock time of the time integration",
+    );
+    summary.push(
+        "setup_seconds",
+        (started - built).as_secs_f64(),
+        "s",
+        "wall-clock time of building the initial state",
+    );
+    summary.push(
+        "particle_steps_per_second",
+        sim.len() as f64 * sim.steps() as f64 / wall,
+        "1/s",
+        "particle updates per wall-clock second",
+    );
+    summary.push(
+        "mean_neighbours",
+        sim.mean_neighbours(),
+        "1",
+        "mean neighbours within the kernel support at the end (self excluded)",
+    );
+    conservation_figures(&series, &impulses, momentum_scale, &mut summary);
+
+    let ring = ring_analysis::analyse(scene, &ring_snaps);
+    if let Some(ring) = &ring {
+        ring.push_figures(&mut summary);
+    }
+    roche_io::write_summary(&dir.join("summary.json"), &summary).map_err(io)?;
+    if scene.output.plots {
+        if let Some(ring) = &ring {
+            plots::ring_profiles(&dir.join("ring.png"), scene, ring).map_err(io)?;
+        }
+        plots::conservation(&dir.join("conservation.png"), &series).map_err(io)?;
+        plots::particles(&dir.join("particles.png"), &ring_snaps).map_err(io)?;
+    }
+    Ok(RunOutcome {
+        dir: dir.to_path_buf(),
+        summary,
+    })
+}
+
+/// Creates the run directory and removes a previous run's files from it (only the kinds of
+/// file a run writes), so that every file present belongs to this run.
+fn prepare_dir(dir: &Path) -> Result<(), Failure> {
+    std::fs::create_dir_all(dir).map_err(|e| {
+        Failure::User(format!(
+            "cannot create the run directory {}: {e}",
+            dir.display()
+        ))
+    })?;
+    let entries = std::fs::read_dir(dir).map_err(|e| {
+        Failure::User(format!(
+            "cannot read the run directory {}: {e}",
+            dir.display()
+        ))
+    })?;
+    for entry in entries.flatten() {
+        let name = entry.file_name().to_string_lossy().into_owned();
+        let ours = (name.starts_with("snap-") && name.ends_with(".nc"))
+            || name.ends_with(".png")
+            || ["series.nc", "summary.json", "scene.toml"].contains(&name.as_str());
+        if ours {
+            std::fs::remove_file(entry.path()).map_err(|e| {
+                Failure::User(format!(
+                    "cannot remove the old {}: {e}",
+                    entry.path().display()
+                ))
+            })?;
+        }
+    }
+    Ok(())
+}
+
+fn record(sim: &Simulation, series: &mut Series, impulses: &mut Vec<[f64; 2]>) {
+    impulses.push(sim.external_impulse());
+    let p = sim.particles();
+    let [px, py] = linear_momentum(&p.mass, &p.vx, &p.vy);
+    series.time.push(sim.time());
+    series.mass.push(total_mass(&p.mass));
+    series.momentum_x.push(px);
+    series.momentum_y.push(py);
+    series
+        .angular_momentum
+        .push(angular_momentum(&p.mass, &p.x, &p.y, &p.vx, &p.vy));
+    series.dissipation_rate.push(sim.dissipation_rate());
+}
+
+fn write_snapshot(
+    sim: &Simulation,
+    dir: &Path,
+    index: usize,
+    meta: &[(String, AttrValue)],
+    format: Format,
+    ring_snaps: &mut Vec<RingSnapshot>,
+) -> Result<(), Failure> {
+    let p = sim.particles().in_id_order();
+    let snap = ParticleSnapshot {
+        time: sim.time(),
+        x: p.x,
+        y: p.y,
+        vx: p.vx,
+        vy: p.vy,
+        mass: p.mass,
+        h: p.h,
+        density: p.density,
+    };
+    snap.write(&dir.join(snapshot_file_name(index)), meta, format)
+        .map_err(|e| Failure::User(e.to_string()))?;
+    ring_snaps.push(RingSnapshot {
+        time: snap.time,
+        x: snap.x,
+        y: snap.y,
+        mass: snap.mass,
+    });
+    Ok(())
+}
+
+/// Drift figures over every sample of the series.
+fn conservation_figures(
+    series: &Series,
+    impulses: &[[f64; 2]],
+    momentum_scale: f64,
+    summary: &mut Summary,
+) {
+    let l0 = series.angular_momentum[0];
+    let m0 = series.mass[0];
+    let (p0x, p0y) = (series.momentum_x[0], series.momentum_y[0]);
+    let max_over = |f: &dyn Fn(usize) -> f64| (0..series.time.len()).map(f).fold(0.0, f64::max);
+    summary.push(
+        "angular_momentum_rel_drift",
+        max_over(&|i| ((series.angular_momentum[i] - l0) / l0).abs()),
+        "1",
+        "max |L(t) - L(0)| / |L(0)| over the run",
+    );
+    summary.push(
+        "linear_momentum_drift",
+        max_over(&|i| {
+            let [jx, jy] = impulses[i];
+            (series.momentum_x[i] - p0x - jx).hypot(series.momentum_y[i] - p0y - jy)
+                / momentum_scale
+        }),
+        "1",
+        "max |P(t) - P(0) - integral of F_ext dt| / sum m|v| over the run: the pair forces' share",
+    );
+    summary.push(
+        "mass_rel_drift",
+        max_over(&|i| ((series.mass[i] - m0) / m0).abs()),
+        "1",
+        "max |M(t) - M(0)| / M(0) over the run",
+    );
+}
+
+fn progress_bar(show: bool, t_end: f64) -> ProgressBar {
+    if !show {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(1000);
+    bar.set_style(
+        ProgressStyle::with_template("[{elapsed_precise}] {wide_bar} {msg} · ETA {eta}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    bar.set_message(format!("t = 0/{t_end}"));
+    bar
+}

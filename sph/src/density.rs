@@ -1,0 +1,42 @@
+//! Surface density by kernel summation (2-D): `Σ_a = Σ_b m_b W(|r_a - r_b|, h_a)`, the sum
+//! including the particle itself (Monaghan 1992, eq. 2.4).
+
+use rayon::prelude::*;
+
+use crate::kernel::Kernel;
+use crate::neighbours::CellList;
+
+/// Minimum number of particles per rayon task: big enough to amortise scheduling.
+pub(crate) const PAR_MIN_LEN: usize = 256;
+
+/// Fills `density` for particles in cell order. Each particle gathers its own sum in a
+/// fixed neighbour order, so the result does not depend on the thread count.
+pub(crate) fn surface_density<K: Kernel>(
+    x: &[f64],
+    y: &[f64],
+    mass: &[f64],
+    h: &[f64],
+    cells: &CellList,
+    density: &mut [f64],
+) {
+    density
+        .par_iter_mut()
+        .with_min_len(PAR_MIN_LEN)
+        .enumerate()
+        .for_each(|(a, rho)| {
+            let (xa, ya, ha) = (x[a], y[a], h[a]);
+            let s2 = (K::SUPPORT * ha) * (K::SUPPORT * ha);
+            let mut sum = 0.0;
+            for range in cells.candidate_ranges(a) {
+                for b in range {
+                    let dx = xa - x[b];
+                    let dy = ya - y[b];
+                    let r2 = dx * dx + dy * dy;
+                    if r2 < s2 {
+                        sum += mass[b] * K::w(r2.sqrt(), ha);
+                    }
+                }
+            }
+            *rho = sum;
+        });
+}

@@ -1,0 +1,170 @@
+//! The momentum equation (Murray 1996, eq. 2) with an external point-mass field, and the
+//! time-step limits that come out of the same pass.
+//!
+//! ```text
+//! dv_a/dt = -Σ_b m_b (P_a/Σ_a² + P_b/Σ_b² + Π_ab) ∇_a W̄_ab  -  G M r_a / |r_a|³
+//! du_a/dt = ½ Σ_b m_b Π_ab (v_a - v_b)·∇_a W̄_ab            (viscous heating, ≥ 0)
+//! ```
+//!
+//! When every particle has the same `h`, `W̄_ab = W(r_ab, h)`; otherwise the kernel gradient
+//! is the mean of the two particles' (Hernquist & Katz 1989), which keeps the pair force
+//! antisymmetric. The pressure term is isothermal, `P/Σ² = c²/Σ`, and is compiled out when
+//! the scene switches pressure off; so is everything viscous when the viscosity is `none`.
+
+use rayon::prelude::*;
+use roche_potential::PointMass;
+
+use crate::density::PAR_MIN_LEN;
+use crate::kernel::Kernel;
+use crate::neighbours::CellList;
+use crate::viscosity::ArtificialViscosity;
+
+/// Read-only particle fields the force pass needs (cell order).
+pub(crate) struct ForceInputs<'a> {
+    pub x: &'a [f64],
+    pub y: &'a [f64],
+    /// Velocities at which the viscous term is evaluated (the predicted v^{n+1}).
+    pub vx: &'a [f64],
+    pub vy: &'a [f64],
+    pub mass: &'a [f64],
+    pub h: &'a [f64],
+    pub density: &'a [f64],
+}
+
+/// Per-particle results of the force pass.
+pub(crate) struct ForceOutputs<'a> {
+    pub ax: &'a mut [f64],
+    pub ay: &'a mut [f64],
+    /// Specific viscous heating rate `du/dt`.
+    pub heating: &'a mut [f64],
+}
+
+/// Constants of one force evaluation.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct ForceParams<V> {
+    pub viscosity: V,
+    pub sound_speed: f64,
+    pub gravity: Option<PointMass>,
+    pub courant: f64,
+    pub force_factor: f64,
+}
+
+/// What the force pass reports besides the accelerations.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct ForceSummary {
+    /// The largest stable time step: min over particles of the Courant and force limits.
+    pub dt: f64,
+    /// Total neighbour count (pairs within the support, self excluded).
+    pub neighbours: u64,
+}
+
+/// Accelerations, heating rates and the time-step limit for every particle.
+///
+/// Generic over the kernel `K`, the viscosity form `V`, whether pressure is on and whether
+/// every particle has the same smoothing length, so each scene runs a loop with no physics
+/// branches it does not need.
+pub(crate) fn accelerations<
+    K: Kernel,
+    V: ArtificialViscosity,
+    const PRESSURE: bool,
+    const UNIFORM_H: bool,
+>(
+    inp: &ForceInputs<'_>,
+    out: ForceOutputs<'_>,
+    cells: &CellList,
+    params: ForceParams<V>,
+) -> ForceSummary {
+    let c = params.sound_speed;
+    let c2 = c * c;
+    let visc = params.viscosity;
+    let pressure_signal = if PRESSURE { c } else { 0.0 };
+    out.ax
+        .par_iter_mut()
+        .with_min_len(PAR_MIN_LEN)
+        .zip(out.ay.par_iter_mut())
+        .zip(out.heating.par_iter_mut())
+        .enumerate()
+        .map(|(a, ((ax_out, ay_out), du_out))| {
+            let (xa, ya, vxa, vya, ha, rhoa) = (
+                inp.x[a],
+                inp.y[a],
+                inp.vx[a],
+                inp.vy[a],
+                inp.h[a],
+                inp.density[a],
+            );
+            let press_a = if PRESSURE { c2 / rhoa } else { 0.0 };
+            let (mut ax, mut ay, mut du, mut mu_max) = (0.0, 0.0, 0.0, 0.0f64);
+            let mut count = 0u64;
+            // Uniform h: one support for all. Otherwise the larger of the pair's supports; the
+            // cell list is built for the largest h, so it covers every pair.
+            let s_a = K::SUPPORT * ha;
+            for range in cells.candidate_ranges(a) {
+                for b in range {
+                    let dx = xa - inp.x[b];
+                    let dy = ya - inp.y[b];
+                    let r2 = dx * dx + dy * dy;
+                    let (hbar, gr) = if UNIFORM_H {
+                        if r2 >= s_a * s_a {
+                            continue;
+                        }
+                        (ha, K::grad_over_r(r2.sqrt(), ha))
+                    } else {
+                        let hb = inp.h[b];
+                        let s = K::SUPPORT * ha.max(hb);
+                        if r2 >= s * s {
+                            continue;
+                        }
+                        let r = r2.sqrt();
+                        (
+                            0.5 * (ha + hb),
+                            0.5 * (K::grad_over_r(r, ha) + K::grad_over_r(r, hb)),
+                        )
+                    };
+                    count += 1;
+                    let mut coeff = if PRESSURE {
+                        press_a + c2 / inp.density[b]
+                    } else {
+                        0.0
+                    };
+                    if !V::IS_ZERO {
+                        let vdotr = (vxa - inp.vx[b]) * dx + (vya - inp.vy[b]) * dy;
+                        let rhobar = 0.5 * (rhoa + inp.density[b]);
+                        let (pi, mu) = visc.pi(vdotr, r2, hbar, c, rhobar);
+                        coeff += pi;
+                        du += inp.mass[b] * pi * vdotr * gr;
+                        mu_max = mu_max.max(-mu);
+                    }
+                    let f = inp.mass[b] * coeff * gr;
+                    ax -= f * dx;
+                    ay -= f * dy;
+                }
+            }
+            if let Some(g) = params.gravity {
+                let [gx, gy] = g.acceleration(xa, ya);
+                ax += gx;
+                ay += gy;
+            }
+            *ax_out = ax;
+            *ay_out = ay;
+            *du_out = 0.5 * du;
+
+            let signal = pressure_signal + visc.signal_speed(c, mu_max);
+            let dt_courant = if signal > 0.0 {
+                params.courant * ha / signal
+            } else {
+                f64::INFINITY
+            };
+            let dt_force = params.force_factor * (ha / ax.hypot(ay)).sqrt();
+            // The particle itself is always within its own support: do not count it.
+            (dt_courant.min(dt_force), count - 1)
+        })
+        .reduce(|| (f64::INFINITY, 0), |p, q| (p.0.min(q.0), p.1 + q.1))
+        .into()
+}
+
+impl From<(f64, u64)> for ForceSummary {
+    fn from((dt, neighbours): (f64, u64)) -> Self {
+        Self { dt, neighbours }
+    }
+}

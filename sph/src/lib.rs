@@ -1,0 +1,34 @@
+//! roche-sph: two-dimensional smoothed particle hydrodynamics for accretion disks.
+//!
+//! This is the SPH code of the seed paper (Murray 1996): the standard momentum equation
+//! (eq. 2) with an optional isothermal pressure term and an artificial viscosity whose linear
+//! term, with the compressive switch disabled, acts as a shear viscosity `ν = ζ c h / 8`
+//! (eq. 7). Pair forces are antisymmetric and along the line of centres, so linear and angular
+//! momentum are conserved to round-off.
+//!
+//! * [`Particles`]: struct-of-arrays state.
+//! * [`kernel`]: smoothing kernels (the 2-D cubic spline).
+//! * [`CellList`]: neighbour search.
+//! * [`viscosity`]: the artificial-viscosity forms.
+//! * [`Simulation`]: density by summation, forces, kick-drift-kick leapfrog, time step.
+//!
+//! Every loop over particles runs in parallel with rayon as a gather (each particle sums its
+//! own neighbours in a fixed order), so results are bit-for-bit independent of the thread
+//! count. Physics the scene switches off is compiled out of the loops (the force pass is
+//! generic over the kernel, the viscosity form, pressure on/off and fixed/variable h).
+
+mod density;
+mod error;
+mod forces;
+pub mod kernel;
+mod neighbours;
+mod particles;
+mod setup;
+mod simulation;
+pub mod viscosity;
+
+pub use error::{NumericalFailure, SetupError};
+pub use neighbours::CellList;
+pub use particles::Particles;
+pub use setup::initial_particles;
+pub use simulation::{Physics, Simulation, SmoothingLength, StepReport, ViscosityForm};

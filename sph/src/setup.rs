@@ -1,0 +1,164 @@
+//! Initial particle distributions from a scene: concentric rings.
+//!
+//! The seed lays 22,400 particles in 21 equally spaced rings and varies the particle mass to
+//! give the Gaussian profile (Murray 1996, §3). Here ring `k` at radius `r_k` carries the mass
+//! of its annulus, `M_k = 2π r_k Δr Σ(r_k)`, shared by `N_k ∝ r_k` particles (so the spacing
+//! along every ring is the same), evenly spaced in azimuth with a golden-ratio phase offset
+//! from ring to ring so that no radial spokes line up.
+
+use roche_potential::PointMass;
+use roche_scene::{Disk, Drift, Scene};
+
+use crate::error::SetupError;
+use crate::particles::Particles;
+
+/// Radii, radial spacing and surface density of the rings for `disk`.
+fn ring_radii(disk: &Disk, rings: usize) -> Result<(Vec<f64>, f64), SetupError> {
+    match *disk {
+        Disk::GaussianRing {
+            r0,
+            width,
+            truncate,
+            ..
+        } => {
+            let (lo, hi) = (r0 - truncate * width, r0 + truncate * width);
+            if rings == 1 {
+                return Ok((vec![r0], hi - lo));
+            }
+            let dr = (hi - lo) / (rings - 1) as f64;
+            Ok(((0..rings).map(|k| lo + k as f64 * dr).collect(), dr))
+        }
+        Disk::PowerLaw { r_in, r_out, .. } => {
+            let dr = (r_out - r_in) / rings as f64;
+            Ok((
+                (0..rings).map(|k| r_in + (k as f64 + 0.5) * dr).collect(),
+                dr,
+            ))
+        }
+        Disk::Empty {} => Err(SetupError {
+            message: "disk.profile = \"empty\": the SPH solver has no particles to place".into(),
+        }),
+    }
+}
+
+/// The viscous drift speed of the initial profile (Lynden-Bell & Pringle 1974; REFERENCES 1.1)
+/// for constant ν: `v_r = -3 ν (d ln Σ/dr + 1/(2r))`.
+fn viscous_drift(nu: f64, r: f64, dlnsigma_dlnr: f64) -> f64 {
+    -3.0 * nu * (dlnsigma_dlnr + 0.5) / r
+}
+
+/// `Σ(r)` and `d ln Σ / d ln r` of the initial profile.
+fn profile(disk: &Disk, r: f64) -> (f64, f64) {
+    match *disk {
+        Disk::GaussianRing {
+            sigma0, r0, width, ..
+        } => (
+            sigma0 * (-((r - r0) / width).powi(2)).exp(),
+            -2.0 * r * (r - r0) / (width * width),
+        ),
+        Disk::PowerLaw {
+            sigma0,
+            r_in,
+            index,
+            ..
+        } => (sigma0 * (r / r_in).powf(-index), -index),
+        Disk::Empty {} => (0.0, 0.0),
+    }
+}
+
+/// Splits `total` particles over rings in proportion to `weights` (largest remainder), at
+/// least one per ring.
+fn apportion(total: usize, weights: &[f64]) -> Vec<usize> {
+    let sum: f64 = weights.iter().sum();
+    let ideal: Vec<f64> = weights.iter().map(|w| total as f64 * w / sum).collect();
+    let mut n: Vec<usize> = ideal.iter().map(|q| (q.floor() as usize).max(1)).collect();
+    let mut assigned: usize = n.iter().sum();
+    let mut by_remainder: Vec<usize> = (0..weights.len()).collect();
+    by_remainder.sort_by(|&a, &b| {
+        let ra = ideal[a] - ideal[a].floor();
+        let rb = ideal[b] - ideal[b].floor();
+        rb.total_cmp(&ra).then(a.cmp(&b))
+    });
+    let rings = n.len();
+    let mut k = 0;
+    while assigned < total {
+        n[by_remainder[k % rings]] += 1;
+        assigned += 1;
+        k += 1;
+    }
+    while assigned > total {
+        // Only possible when the one-per-ring floor overshoots: take from the fullest rings.
+        let j = (0..n.len()).max_by_key(|&j| n[j]).unwrap_or(0);
+        n[j] -= 1;
+        assigned -= 1;
+    }
+    n
+}
+
+/// The initial particles of `scene`: rings on circular orbits about a point mass, with the
+/// viscous radial drift if `disk.drift = "viscous"`.
+///
+/// With pressure on, the orbital speed includes pressure support,
+/// `v_φ² = G M / r + c² d ln Σ / d ln r` (isothermal); a profile so steep that `v_φ² ≤ 0`
+/// is an error.
+pub fn initial_particles(
+    scene: &Scene,
+    gravity: PointMass,
+    particles: usize,
+    rings: usize,
+    h: f64,
+) -> Result<Particles, SetupError> {
+    let (radii, dr) = ring_radii(&scene.disk, rings)?;
+    let counts = apportion(particles, &radii);
+    let c2 = scene.eos.sound_speed.powi(2);
+    let golden = 0.5 * (5f64.sqrt() - 1.0);
+    let mut p = Particles::with_capacity(particles);
+    for (k, (&r, &n)) in radii.iter().zip(&counts).enumerate() {
+        let (sigma, dlnsigma) = profile(&scene.disk, r);
+        let ring_mass = std::f64::consts::TAU * r * dr * sigma;
+        let m = ring_mass / n as f64;
+        let v2 = gravity.gm / r
+            + if scene.eos.pressure {
+                c2 * dlnsigma
+            } else {
+                0.0
+            };
+        if v2 <= 0.0 {
+            return Err(SetupError {
+                message: format!(
+                    "at r = {r:.5} the pressure gradient exceeds gravity (v_phi^2 = {v2:.3e}): \
+                     lower eos.sound_speed or widen the disk"
+                ),
+            });
+        }
+        let v = v2.sqrt();
+        let vr = match (scene.drift(), scene.nominal_viscosity()) {
+            (Drift::Viscous, Some(nu)) => viscous_drift(nu, r, dlnsigma),
+            _ => 0.0,
+        };
+        let phase = (k as f64 * golden).fract();
+        for j in 0..n {
+            let phi = std::f64::consts::TAU * (j as f64 + phase) / n as f64;
+            let (s, c) = phi.sin_cos();
+            p.push(r * c, r * s, vr * c - v * s, vr * s + v * c, m, h);
+        }
+    }
+    Ok(p)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn apportion_is_exact_and_proportional() {
+        let w: Vec<f64> = (0..21).map(|k| 0.8 + 0.005 * k as f64).collect();
+        let n = apportion(22_400, &w);
+        assert_eq!(n.iter().sum::<usize>(), 22_400);
+        for (nk, wk) in n.iter().zip(&w) {
+            let ideal = 22_400.0 * wk / w.iter().sum::<f64>();
+            assert!((*nk as f64 - ideal).abs() < 1.0);
+        }
+        assert_eq!(apportion(3, &[1.0, 1.0, 1.0, 1.0]).iter().sum::<usize>(), 3);
+    }
+}

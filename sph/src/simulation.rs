@@ -1,0 +1,489 @@
+//! The SPH simulation: state, kick-drift-kick leapfrog and the time step.
+
+use rayon::prelude::*;
+use roche_potential::PointMass;
+use roche_scene::{Gravity, Scene, Smoothing, Viscosity};
+
+use crate::density::surface_density;
+use crate::error::{NumericalFailure, SetupError};
+use crate::forces::{ForceInputs, ForceOutputs, ForceParams, accelerations};
+use crate::kernel::{CubicSpline, Kernel};
+use crate::neighbours::{CellList, permute};
+use crate::particles::Particles;
+use crate::setup::initial_particles;
+use crate::viscosity::{ArtificialViscosity, LinearNoSwitch, Monaghan, NoViscosity};
+
+/// Which artificial-viscosity form acts between particles.
+#[derive(Debug, Clone, Copy)]
+pub enum ViscosityForm {
+    /// The seed's linear term, switch disabled: `ν = ζ c h / 8`.
+    Linear(LinearNoSwitch),
+    /// Monaghan's form with the compressive switch and the β term.
+    Monaghan(Monaghan),
+    /// Inviscid.
+    None,
+}
+
+/// How smoothing lengths evolve.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SmoothingLength {
+    /// Every particle keeps its initial `h`.
+    Fixed,
+    /// After each density pass, `h_a ← h_factor (m_a / Σ_a)^{1/2}` for the next step (the
+    /// update lags the density by one step, which keeps one density pass per step).
+    Variable {
+        /// `h_factor` of the scene.
+        h_factor: f64,
+    },
+}
+
+/// The physics and numerical parameters of a run.
+#[derive(Debug, Clone, Copy)]
+pub struct Physics {
+    /// External gravity; `None` only for force-free tests.
+    pub gravity: Option<PointMass>,
+    /// Isothermal sound speed `c`.
+    pub sound_speed: f64,
+    /// Whether the pressure force is computed.
+    pub pressure: bool,
+    /// The artificial viscosity.
+    pub viscosity: ViscosityForm,
+    /// Fixed or variable smoothing length.
+    pub smoothing: SmoothingLength,
+    /// Courant factor of the signal-speed limit `dt = C h / v_sig`.
+    pub courant: f64,
+    /// Factor of the force limit `dt = f (h / |a|)^{1/2}`.
+    pub force_factor: f64,
+}
+
+impl Physics {
+    /// The physics a scene asks for.
+    pub fn from_scene(scene: &Scene) -> Result<Self, SetupError> {
+        let sph = scene.sph.as_ref().ok_or_else(|| SetupError {
+            message: "the scene has no [sph] section".into(),
+        })?;
+        let gravity = match scene.gravity {
+            Gravity::PointMass { gm } => PointMass::new(gm),
+            Gravity::Binary { .. } => {
+                return Err(SetupError {
+                    message: "gravity.kind = \"binary\" is not available in the SPH solver yet"
+                        .into(),
+                });
+            }
+        };
+        let viscosity = match scene.viscosity {
+            Viscosity::SphLinear { zeta, eta } => {
+                ViscosityForm::Linear(LinearNoSwitch { zeta, eta })
+            }
+            Viscosity::Monaghan { zeta, beta, eta } => {
+                ViscosityForm::Monaghan(Monaghan { zeta, beta, eta })
+            }
+            Viscosity::None {} => ViscosityForm::None,
+        };
+        let smoothing = match sph.smoothing {
+            Smoothing::Fixed => SmoothingLength::Fixed,
+            Smoothing::Variable => SmoothingLength::Variable {
+                h_factor: sph.h_factor,
+            },
+        };
+        Ok(Self {
+            gravity: Some(gravity),
+            sound_speed: scene.eos.sound_speed,
+            pressure: scene.eos.pressure,
+            viscosity,
+            smoothing,
+            courant: sph.courant,
+            force_factor: sph.force_factor,
+        })
+    }
+}
+
+/// What one step did.
+#[derive(Debug, Clone, Copy)]
+pub struct StepReport {
+    /// The step taken.
+    pub dt: f64,
+    /// The limit for the next step.
+    pub dt_next: f64,
+}
+
+/// A 2-D SPH simulation.
+///
+/// Integration is kick-drift-kick leapfrog with one global time step,
+/// `dt = min_a min(C h_a / v_sig,a, f (h_a / |a_a|)^{1/2})`; the viscous force is evaluated at
+/// the predicted velocity `v^{n+1/2} + dt/2 a^n`. The drift and both kicks preserve total
+/// angular momentum exactly for central pair forces, so only round-off changes it.
+pub struct Simulation {
+    particles: Particles,
+    ax: Vec<f64>,
+    ay: Vec<f64>,
+    heating: Vec<f64>,
+    vx_pred: Vec<f64>,
+    vy_pred: Vec<f64>,
+    cells: CellList,
+    scratch: Vec<f64>,
+    scratch_id: Vec<u32>,
+    physics: Physics,
+    time: f64,
+    steps: u64,
+    dt_next: f64,
+    dt_initial: f64,
+    neighbours: u64,
+    dissipation_rate: f64,
+    /// Fixed smoothing with one `h` for all particles: the force loop skips the pair mean.
+    uniform_h: bool,
+    /// Total external (gravitational) force on the particles at the last force evaluation.
+    external_force: [f64; 2],
+    /// Time integral of the external force so far, as the kicks apply it.
+    external_impulse: [f64; 2],
+}
+
+impl Simulation {
+    /// Builds the initial state a scene describes.
+    pub fn new(scene: &Scene) -> Result<Self, SetupError> {
+        let physics = Physics::from_scene(scene)?;
+        let sph = scene.sph.as_ref().ok_or_else(|| SetupError {
+            message: "the scene has no [sph] section".into(),
+        })?;
+        let gravity = physics.gravity.unwrap_or(PointMass::new(1.0));
+        let particles = initial_particles(scene, gravity, sph.particles, sph.rings, sph.h)?;
+        Self::from_particles(particles, physics)
+    }
+
+    /// Starts from given particles (their `density` is recomputed).
+    pub fn from_particles(particles: Particles, physics: Physics) -> Result<Self, SetupError> {
+        if particles.is_empty() {
+            return Err(SetupError {
+                message: "no particles to simulate".into(),
+            });
+        }
+        let n = particles.len();
+        let mut sim = Self {
+            vx_pred: vec![0.0; n],
+            vy_pred: vec![0.0; n],
+            particles,
+            ax: vec![0.0; n],
+            ay: vec![0.0; n],
+            heating: vec![0.0; n],
+            cells: CellList::default(),
+            scratch: Vec::with_capacity(n),
+            scratch_id: Vec::with_capacity(n),
+            physics,
+            time: 0.0,
+            steps: 0,
+            dt_next: f64::INFINITY,
+            dt_initial: f64::INFINITY,
+            neighbours: 0,
+            dissipation_rate: 0.0,
+            uniform_h: false,
+            external_force: [0.0; 2],
+            external_impulse: [0.0; 2],
+        };
+        let h0 = sim.particles.h[0];
+        sim.uniform_h =
+            physics.smoothing == SmoothingLength::Fixed && sim.particles.h.iter().all(|&h| h == h0);
+        sim.sort_into_cells();
+        sim.update_density();
+        if let SmoothingLength::Variable { .. } = physics.smoothing {
+            // Converge h and Σ together before the first step (fixed-point iteration).
+            for _ in 0..8 {
+                sim.update_smoothing_lengths();
+                sim.sort_into_cells();
+                sim.update_density();
+            }
+        }
+        // At t = 0 the velocities are known exactly: no prediction (and now in cell order).
+        sim.vx_pred.copy_from_slice(&sim.particles.vx);
+        sim.vy_pred.copy_from_slice(&sim.particles.vy);
+        sim.evaluate_forces();
+        if !sim.dt_next.is_finite() || sim.dt_next <= 0.0 {
+            return Err(SetupError {
+                message: format!(
+                    "no finite time step (dt = {}): nothing limits the step",
+                    sim.dt_next
+                ),
+            });
+        }
+        sim.dt_initial = sim.dt_next;
+        Ok(sim)
+    }
+
+    /// Current simulation time.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Steps taken so far.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// Number of particles.
+    pub fn len(&self) -> usize {
+        self.particles.len()
+    }
+
+    /// Whether there are no particles.
+    pub fn is_empty(&self) -> bool {
+        self.particles.is_empty()
+    }
+
+    /// The particles in working (cell) order.
+    pub fn particles(&self) -> &Particles {
+        &self.particles
+    }
+
+    /// The physics in use.
+    pub fn physics(&self) -> &Physics {
+        &self.physics
+    }
+
+    /// Mean number of neighbours per particle (within the kernel support, self excluded)
+    /// at the last force evaluation.
+    pub fn mean_neighbours(&self) -> f64 {
+        self.neighbours as f64 / self.particles.len() as f64
+    }
+
+    /// Total viscous dissipation rate `Σ_a m_a du_a/dt` (energy per time) at the last force
+    /// evaluation; summed in particle-id order so it does not depend on the working order.
+    pub fn dissipation_rate(&self) -> f64 {
+        self.dissipation_rate
+    }
+
+    /// `∫ F_ext dt`: the momentum the external field has given the particles, integrated the
+    /// way the kicks apply it (`dt/2 (F^n + F^{n+1})` per step). The pair forces conserve
+    /// momentum, so `P(t) - P(0) - external_impulse()` is round-off.
+    pub fn external_impulse(&self) -> [f64; 2] {
+        self.external_impulse
+    }
+
+    /// The time-step limit for the next step.
+    pub fn dt_next(&self) -> f64 {
+        self.dt_next
+    }
+
+    /// Advances by one step, shortened if needed so as not to pass `t_stop`; the steps before
+    /// `t_stop` are evened out so that the last one is not a sliver.
+    pub fn step_towards(&mut self, t_stop: f64) -> Result<StepReport, NumericalFailure> {
+        let remaining = t_stop - self.time;
+        let dt = if remaining <= self.dt_next {
+            remaining
+        } else {
+            remaining / (remaining / self.dt_next).ceil()
+        };
+        self.step(dt)?;
+        if t_stop - self.time < 1e-12 * t_stop.abs().max(1.0) {
+            self.time = t_stop;
+        }
+        Ok(StepReport {
+            dt,
+            dt_next: self.dt_next,
+        })
+    }
+
+    /// Runs until `t_stop`.
+    pub fn run_until(&mut self, t_stop: f64) -> Result<(), NumericalFailure> {
+        while self.time < t_stop {
+            self.step_towards(t_stop)?;
+        }
+        Ok(())
+    }
+
+    /// One kick-drift-kick step of length `dt`.
+    pub fn step(&mut self, dt: f64) -> Result<(), NumericalFailure> {
+        let half = 0.5 * dt;
+        {
+            let p = &mut self.particles;
+            kick(&mut p.vx, &mut p.vy, &self.ax, &self.ay, half);
+            p.x.par_iter_mut()
+                .zip(p.y.par_iter_mut())
+                .zip(p.vx.par_iter().zip(p.vy.par_iter()))
+                .for_each(|((x, y), (vx, vy))| {
+                    *x += dt * vx;
+                    *y += dt * vy;
+                });
+        }
+        self.sort_into_cells();
+        self.update_density();
+        {
+            let p = &self.particles;
+            self.vx_pred
+                .par_iter_mut()
+                .zip(self.vy_pred.par_iter_mut())
+                .enumerate()
+                .for_each(|(i, (vx, vy))| {
+                    *vx = p.vx[i] + half * self.ax[i];
+                    *vy = p.vy[i] + half * self.ay[i];
+                });
+        }
+        let force_before = self.external_force;
+        self.evaluate_forces();
+        {
+            let p = &mut self.particles;
+            kick(&mut p.vx, &mut p.vy, &self.ax, &self.ay, half);
+        }
+        for ((j, f0), f1) in self
+            .external_impulse
+            .iter_mut()
+            .zip(force_before)
+            .zip(self.external_force)
+        {
+            *j += half * (f0 + f1);
+        }
+        if let SmoothingLength::Variable { .. } = self.physics.smoothing {
+            self.update_smoothing_lengths();
+        }
+        let t_start = self.time;
+        self.time += dt;
+        self.steps += 1;
+        self.check_health(t_start)
+    }
+
+    fn check_health(&self, t_start: f64) -> Result<(), NumericalFailure> {
+        let p = &self.particles;
+        let bad = |i: usize| {
+            !(p.x[i].is_finite()
+                && p.y[i].is_finite()
+                && p.vx[i].is_finite()
+                && p.vy[i].is_finite()
+                && p.density[i] > 0.0)
+        };
+        if (0..p.len()).into_par_iter().any(bad) {
+            let i = (0..p.len()).find(|&i| bad(i)).unwrap_or(0);
+            return Err(NumericalFailure {
+                time: t_start,
+                step: self.steps,
+                what: "non-finite position or velocity, or non-positive density".into(),
+                particle: Some((p.id[i], p.x[i], p.y[i])),
+            });
+        }
+        let collapsed = self.dt_next.is_nan() || self.dt_next < 1e-9 * self.dt_initial;
+        if collapsed {
+            return Err(NumericalFailure {
+                time: t_start,
+                step: self.steps,
+                what: format!(
+                    "time step collapsed to {:.3e} (initial {:.3e})",
+                    self.dt_next, self.dt_initial
+                ),
+                particle: None,
+            });
+        }
+        Ok(())
+    }
+
+    /// Rebuilds the cell list and puts every particle array in cell order.
+    fn sort_into_cells(&mut self) {
+        let h_max = self.particles.h.iter().fold(0.0f64, |m, &h| m.max(h));
+        let p = &mut self.particles;
+        self.cells.build(&p.x, &p.y, CubicSpline::SUPPORT * h_max);
+        let order = self.cells.order();
+        let s = &mut self.scratch;
+        for v in [
+            &mut p.x,
+            &mut p.y,
+            &mut p.vx,
+            &mut p.vy,
+            &mut p.mass,
+            &mut p.h,
+            &mut self.ax,
+            &mut self.ay,
+        ] {
+            permute(v, order, s);
+        }
+        permute(&mut p.id, order, &mut self.scratch_id);
+    }
+
+    fn update_density(&mut self) {
+        let p = &mut self.particles;
+        surface_density::<CubicSpline>(&p.x, &p.y, &p.mass, &p.h, &self.cells, &mut p.density);
+    }
+
+    fn update_smoothing_lengths(&mut self) {
+        if let SmoothingLength::Variable { h_factor } = self.physics.smoothing {
+            let p = &mut self.particles;
+            p.h.par_iter_mut()
+                .zip(p.mass.par_iter().zip(p.density.par_iter()))
+                .for_each(|(h, (m, rho))| *h = h_factor * (m / rho).sqrt());
+        }
+    }
+
+    fn evaluate_forces(&mut self) {
+        let summary = match self.physics.viscosity {
+            ViscosityForm::Linear(v) => self.forces_with(v),
+            ViscosityForm::Monaghan(v) => self.forces_with(v),
+            ViscosityForm::None => self.forces_with(NoViscosity),
+        };
+        self.dt_next = summary.dt;
+        self.neighbours = summary.neighbours;
+        // Fixed-order sum over particle ids: independent of threads and of the cell order.
+        let mut by_id = std::mem::take(&mut self.scratch);
+        by_id.clear();
+        by_id.resize(self.particles.len(), 0.0);
+        for i in 0..self.particles.len() {
+            by_id[self.particles.id[i] as usize] = self.particles.mass[i] * self.heating[i];
+        }
+        self.dissipation_rate = by_id.iter().sum();
+        self.scratch = by_id;
+        self.external_force = match self.physics.gravity {
+            Some(g) => {
+                let p = &self.particles;
+                (0..p.len()).fold([0.0; 2], |[fx, fy], i| {
+                    let [gx, gy] = g.acceleration(p.x[i], p.y[i]);
+                    [fx + p.mass[i] * gx, fy + p.mass[i] * gy]
+                })
+            }
+            None => [0.0; 2],
+        };
+    }
+
+    fn forces_with<V: ArtificialViscosity>(&mut self, viscosity: V) -> crate::forces::ForceSummary {
+        let p = &self.particles;
+        let inp = ForceInputs {
+            x: &p.x,
+            y: &p.y,
+            vx: &self.vx_pred,
+            vy: &self.vy_pred,
+            mass: &p.mass,
+            h: &p.h,
+            density: &p.density,
+        };
+        let out = ForceOutputs {
+            ax: &mut self.ax,
+            ay: &mut self.ay,
+            heating: &mut self.heating,
+        };
+        let params = ForceParams {
+            viscosity,
+            sound_speed: self.physics.sound_speed,
+            gravity: self.physics.gravity,
+            courant: self.physics.courant,
+            force_factor: self.physics.force_factor,
+        };
+        match (self.physics.pressure, self.uniform_h) {
+            (true, true) => {
+                accelerations::<CubicSpline, V, true, true>(&inp, out, &self.cells, params)
+            }
+            (true, false) => {
+                accelerations::<CubicSpline, V, true, false>(&inp, out, &self.cells, params)
+            }
+            (false, true) => {
+                accelerations::<CubicSpline, V, false, true>(&inp, out, &self.cells, params)
+            }
+            (false, false) => {
+                accelerations::<CubicSpline, V, false, false>(&inp, out, &self.cells, params)
+            }
+        }
+    }
+}
+
+/// `v += dt · a` for every particle.
+fn kick(vx: &mut [f64], vy: &mut [f64], ax: &[f64], ay: &[f64], dt: f64) {
+    vx.par_iter_mut()
+        .zip(vy.par_iter_mut())
+        .zip(ax.par_iter().zip(ay.par_iter()))
+        .for_each(|((vx, vy), (ax, ay))| {
+            *vx += dt * ax;
+            *vy += dt * ay;
+        });
+}

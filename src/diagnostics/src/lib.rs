@@ -1,0 +1,50 @@
+//! Measurements of 2-D accretion-disk simulations, shared by the SPH and grid solvers
+//! of `roche` so that their results can be compared point by point.
+//!
+//! This crate measures; it never simulates. Every input is plain data (slices of
+//! particle positions, velocities and masses, radii and binned surface densities,
+//! times), never a solver type, so the grid and SPH codes feed it alike and it depends
+//! on neither (DESIGN.md, "The way data flows").
+//!
+//! What it provides:
+//! - [`ring`]: the analytic viscous spreading of a ring (Lynden-Bell & Pringle 1974;
+//!   Pringle 1981) for constant and power-law viscosity, its radial velocity, and the
+//!   spreading of an arbitrary initial profile such as the Gaussian ring of
+//!   the seed paper (Murray, "Angular Momentum Transport in Simulations of
+//!   Accretion Disks", §3, eq. 8): the reference of the ring test (REFERENCES.md §1).
+//! - [`profile`]: azimuthally averaged surface density from particles by annulus
+//!   binning, and the L1 error of a profile against an exact one (REFERENCES §1.6 (i)).
+//! - [`smoothed_profile`]: the same with a Gaussian radial kernel, and that smoothing
+//!   applied to an exact profile, for particle sets laid in rings.
+//! - [`viscosity_fit`]: the effective viscosity of a run, fitted to a sequence of
+//!   profiles (REFERENCES §1.6 (ii)).
+//! - [`conserved`]: total mass, linear momentum and angular momentum, summed
+//!   reproducibly to round-off (REFERENCES §1.6 (iii)).
+//! - Numerical building blocks: [`bessel`] (exponentially scaled I_ν for real order,
+//!   negative orders included), [`quadrature`] (Gauss–Legendre), [`summation`]
+//!   (Neumaier compensated sums).
+//!
+//! Units are whatever the caller uses consistently; the project's are G M = 1 (single
+//! star) or G(M₁ + M₂) = 1 with binary separation a = 1. Each function states the
+//! dimensions of its inputs and result.
+
+pub mod bessel;
+pub mod conserved;
+pub mod profile;
+pub mod quadrature;
+pub mod ring;
+pub mod smoothed_profile;
+pub mod summation;
+pub mod viscosity_fit;
+
+pub use bessel::bessel_i_scaled;
+pub use conserved::{angular_momentum, linear_momentum, total_mass};
+pub use profile::{RadialBins, annulus_surface_density, l1_error};
+pub use quadrature::GaussLegendre;
+pub use ring::{
+    GaussianRing, InnerBoundary, convolve_initial_profile, ring_green_constant_nu,
+    ring_green_power_law, ring_radial_velocity_constant_nu,
+};
+pub use smoothed_profile::{smooth_profile, smoothed_surface_density};
+pub use summation::{NeumaierSum, compensated_sum};
+pub use viscosity_fit::{ProfileSample, ViscosityFit, ViscosityFitError, fit_viscosity};

@@ -1,0 +1,130 @@
+//! Azimuthally averaged surface density with a Gaussian radial kernel, for particle sets
+//! whose radial sampling is coarse or structured.
+//!
+//! A particle disk laid in rings (the seed's set-up) stays a set of Lagrangian rings when
+//! the flow is pressure-free: as it spreads, the ring spacing grows past any fixed annulus
+//! width and a binned profile alternates between full and empty bins. Spreading each
+//! particle's mass over radius with a normalised Gaussian of standard deviation `w`,
+//!
+//! ```text
+//! Σ_w(r) = (1 / 2π r) Σ_a m_a g_w(r - r_a),   g_w(x) = exp(-x²/2w²) / (w √(2π)),
+//! ```
+//!
+//! removes that aliasing once `w` is comparable to the ring spacing (the ripple of a
+//! Gaussian sampled at spacing Δ is about `exp(-2π² w²/Δ²)`: 1e-4 at Δ = 1.5 w). The same
+//! smoothing applied to an exact profile,
+//!
+//! ```text
+//! Σ_w(r) = (1 / r) ∫ r' Σ(r') g_w(r - r') dr',
+//! ```
+//!
+//! gives the quantity to compare with, so the smoothing introduces no bias into a fit or an
+//! L1 error; it only limits the radial resolution to about `w`.
+
+use std::f64::consts::PI;
+
+use crate::quadrature::GaussLegendre;
+
+/// The kernel is cut at ±`CUTOFF` standard deviations (its weight beyond is 6e-16).
+pub const CUTOFF: f64 = 8.0;
+
+/// Σ_w at each radius in `radii` from particles at `(x, y)` with masses `mass`, for a
+/// Gaussian radial kernel of standard deviation `width` (length). Units: mass/length².
+///
+/// Particles are sorted by radius once, so the cost is `O(N log N + n_r · k)` with `k` the
+/// particles within ±8 w of a radius. Sums run in radius order, so the result does not
+/// depend on the particle order beyond round-off of equal radii.
+///
+/// # Panics
+/// If the slices differ in length or `width` is not positive.
+pub fn smoothed_surface_density(
+    x: &[f64],
+    y: &[f64],
+    mass: &[f64],
+    radii: &[f64],
+    width: f64,
+) -> Vec<f64> {
+    assert!(
+        x.len() == y.len() && y.len() == mass.len(),
+        "particle slices differ in length"
+    );
+    assert!(width > 0.0, "smoothing width must be > 0");
+    let mut by_radius: Vec<(f64, f64)> = x
+        .iter()
+        .zip(y)
+        .zip(mass)
+        .map(|((&x, &y), &m)| (x.hypot(y), m))
+        .collect();
+    by_radius.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let norm = 1.0 / (width * (2.0 * PI).sqrt());
+    radii
+        .iter()
+        .map(|&r| {
+            let lo = by_radius.partition_point(|p| p.0 < r - CUTOFF * width);
+            let hi = by_radius.partition_point(|p| p.0 <= r + CUTOFF * width);
+            let sum: f64 = by_radius[lo..hi]
+                .iter()
+                .map(|&(ra, m)| m * (-0.5 * ((r - ra) / width).powi(2)).exp())
+                .sum();
+            sum * norm / (2.0 * PI * r)
+        })
+        .collect()
+}
+
+/// The same smoothing applied to a continuous profile `sigma(r')`, at radius `r`:
+/// `(1/r) ∫ r' Σ(r') g_w(r - r') dr'` over `r' ∈ [max(0, r - 8w), r + 8w]` with the given
+/// Gauss–Legendre rule: over the ±8w window the kernel alone needs 32 nodes for 3e-12
+/// (16 give only 7e-4), more if Σ varies on scales shorter than w.
+pub fn smooth_profile(sigma: impl Fn(f64) -> f64, r: f64, width: f64, rule: &GaussLegendre) -> f64 {
+    let norm = 1.0 / (width * (2.0 * PI).sqrt());
+    let a = (r - CUTOFF * width).max(0.0);
+    let b = r + CUTOFF * width;
+    norm / r
+        * rule.integrate(a, b, |rp| {
+            rp * sigma(rp) * (-0.5 * ((r - rp) / width).powi(2)).exp()
+        })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Particles laid in rings of equal spacing Δ = w: the smoothed estimate of a smooth
+    /// profile equals the smoothed exact profile to the ripple level (~e^{-2π²} ≈ 3e-9) plus
+    /// the midpoint error of representing each annulus by one ring (~Δ² Σ''/24).
+    #[test]
+    fn ringed_particles_match_the_smoothed_exact_profile() {
+        let sigma = |r: f64| (-((r - 1.0) / 0.2).powi(2)).exp();
+        let dr = 0.005;
+        let (mut x, mut y, mut m) = (Vec::new(), Vec::new(), Vec::new());
+        let mut r = 0.2 + 0.5 * dr;
+        while r < 1.8 {
+            let n = 400;
+            let ring_mass = 2.0 * PI * r * dr * sigma(r);
+            for j in 0..n {
+                let phi = 2.0 * PI * j as f64 / n as f64;
+                x.push(r * phi.cos());
+                y.push(r * phi.sin());
+                m.push(ring_mass / n as f64);
+            }
+            r += dr;
+        }
+        let rule = GaussLegendre::new(32);
+        let radii = [0.6, 0.8, 1.0, 1.2, 1.4];
+        let est = smoothed_surface_density(&x, &y, &m, &radii, dr);
+        for (&r, &e) in radii.iter().zip(&est) {
+            let exact = smooth_profile(sigma, r, dr, &rule);
+            assert!((e - exact).abs() < 2e-4 * exact, "r = {r}: {e} vs {exact}");
+        }
+    }
+
+    #[test]
+    fn smoothing_a_linear_profile_in_r_sigma_is_exact() {
+        // r Σ linear in r: the Gaussian average of a linear function is exact.
+        let sigma = |r: f64| 3.0 - 1.0 / r;
+        let rule = GaussLegendre::new(32);
+        let r = 1.3;
+        let s = smooth_profile(sigma, r, 0.01, &rule);
+        assert!((s - sigma(r)).abs() < 1e-10, "{s} vs {}", sigma(r));
+    }
+}

@@ -1,0 +1,330 @@
+//! The scene schema: serde types with defaults. Units are the code units of
+//! `roche-potential` (G M = 1 for a single star).
+
+use serde::{Deserialize, Serialize};
+
+/// A complete, typed scene. Build it with [`Scene::parse`] or [`Scene::from_path`], which
+/// also validate it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scene {
+    /// Short name: letters, digits, `-` and `_`. Names the default output directory.
+    pub name: String,
+    /// Free text shown by `roche check` and stored in the outputs.
+    #[serde(default)]
+    pub description: String,
+    /// The gravitational field.
+    pub gravity: Gravity,
+    /// The initial surface-density profile.
+    pub disk: Disk,
+    /// The equation of state and whether the pressure force is on.
+    pub eos: Eos,
+    /// The viscosity (SPH artificial-viscosity form, or none).
+    pub viscosity: Viscosity,
+    /// Selects and configures the SPH solver.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sph: Option<SphConfig>,
+    /// Selects the grid solver (reserved: the grid solver is not built yet).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub grid: Option<toml::Table>,
+    /// Run length and snapshot cadence.
+    pub run: Run,
+    /// Where and how outputs are written.
+    #[serde(default)]
+    pub output: Output,
+}
+
+/// The gravitational field (`[gravity]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum Gravity {
+    /// A single point mass at the origin.
+    PointMass {
+        /// `G M` in code units (> 0); 1 in the seed's units.
+        #[serde(default = "one")]
+        gm: f64,
+    },
+    /// A binary with mass ratio `q = M₂ / M₁` in units G(M₁+M₂) = 1, a = 1 (reserved: the
+    /// binary potential is its own issue).
+    Binary {
+        /// Mass ratio `M₂ / M₁` (> 0).
+        q: f64,
+    },
+}
+
+/// The initial disk (`[disk]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "profile", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum Disk {
+    /// `Σ(r) = Σ₀ exp(-(r - r₀)² / l²)` (the seed's equation 8), laid down out to
+    /// `r₀ ± truncate · l`.
+    GaussianRing {
+        /// Peak surface density `Σ₀` (> 0).
+        sigma0: f64,
+        /// Ring radius `r₀` (> 0).
+        r0: f64,
+        /// Gaussian width `l` (> 0): note `l²`, not `2σ²`, in the exponent.
+        width: f64,
+        /// Half-extent of the laid-down ring in units of `l` (default 2).
+        #[serde(default = "two")]
+        truncate: f64,
+        /// Initial radial velocity (default `none`).
+        #[serde(default)]
+        drift: Drift,
+    },
+    /// `Σ(r) = Σ₀ (r / r_in)^(-index)` between `r_in` and `r_out`.
+    PowerLaw {
+        /// Surface density at `r_in` (> 0).
+        sigma0: f64,
+        /// Inner radius (> 0).
+        r_in: f64,
+        /// Outer radius (> r_in).
+        r_out: f64,
+        /// Power-law index (Σ ∝ r^-index).
+        index: f64,
+        /// Initial radial velocity (default `none`).
+        #[serde(default)]
+        drift: Drift,
+    },
+    /// No initial gas.
+    Empty {},
+}
+
+/// The initial radial velocity of the disk.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Drift {
+    /// Circular orbits, `v_r = 0`.
+    #[default]
+    None,
+    /// The viscous (Lynden-Bell & Pringle 1974) drift of the initial profile,
+    /// `v_r = -3 / (Σ r^{1/2}) ∂(ν Σ r^{1/2})/∂r`, with the scene's nominal ν. A disk whose
+    /// viscous time across its own width is not long against the orbital period (the seed's
+    /// narrow ring: l²/ν ≈ 2.5 against 1/Ω ≈ 0.8) otherwise starts with an epicyclic transient
+    /// that the diffusion equation does not describe.
+    Viscous,
+}
+
+/// Which equation of state.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum EosKind {
+    /// `P = c² Σ` with one sound speed everywhere.
+    Isothermal,
+    /// `P = (γ - 1) Σ u` (reserved: not built yet).
+    Adiabatic,
+}
+
+/// The equation of state (`[eos]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Eos {
+    /// The equation of state (default `isothermal`).
+    #[serde(default = "isothermal")]
+    pub kind: EosKind,
+    /// Isothermal sound speed `c` (> 0), code units. The SPH artificial viscosity uses it
+    /// even when the pressure force is off.
+    pub sound_speed: f64,
+    /// Adiabatic index (reserved for `kind = "adiabatic"`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gamma: Option<f64>,
+    /// Whether the pressure force is computed (default true). `false` gives the seed's
+    /// pressure-free ring test.
+    #[serde(default = "yes")]
+    pub pressure: bool,
+}
+
+/// The viscosity (`[viscosity]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum Viscosity {
+    /// The seed's linear SPH artificial viscosity with the compressive switch disabled
+    /// (Murray 1996, eqs. 2–3 with β = 0): shear viscosity `ν = ζ c h / 8` in 2-D.
+    SphLinear {
+        /// Linear coefficient `ζ` (> 0).
+        zeta: f64,
+        /// Softening `η` of μ_ab in units of h (default 0.1).
+        #[serde(default = "eta_default")]
+        eta: f64,
+    },
+    /// Monaghan's (1992) artificial viscosity: linear `ζ` and quadratic `β` terms, applied
+    /// only to approaching pairs (the compressive switch on).
+    Monaghan {
+        /// Linear coefficient `ζ` (≥ 0).
+        zeta: f64,
+        /// Quadratic coefficient `β` (≥ 0, default 2).
+        #[serde(default = "two")]
+        beta: f64,
+        /// Softening `η` of μ_ab in units of h (default 0.1).
+        #[serde(default = "eta_default")]
+        eta: f64,
+    },
+    /// No viscosity.
+    None {},
+}
+
+/// How the SPH smoothing length is set.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Smoothing {
+    /// One fixed `h` for every particle (the seed's choice).
+    Fixed,
+    /// `h_a = h_factor (m_a / Σ_a)^{1/2}`, solved with the density each step.
+    Variable,
+}
+
+/// The SPH kernel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Kernel {
+    /// The M4 cubic spline (Monaghan & Lattanzio 1985) with support radius 2h.
+    CubicSpline,
+}
+
+/// The SPH solver (`[sph]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SphConfig {
+    /// Total particle count (≥ 1).
+    pub particles: usize,
+    /// Number of equally spaced concentric rings the particles are laid in (≥ 1).
+    pub rings: usize,
+    /// Fixed or variable smoothing length (default `fixed`).
+    #[serde(default = "fixed")]
+    pub smoothing: Smoothing,
+    /// Smoothing length `h` (> 0): the value for `fixed`, the starting guess for `variable`.
+    pub h: f64,
+    /// `h_factor` in `h = h_factor (m / Σ)^{1/2}` for variable smoothing (default 1.2).
+    #[serde(default = "h_factor_default")]
+    pub h_factor: f64,
+    /// The smoothing kernel (default `cubic-spline`).
+    #[serde(default = "cubic_spline")]
+    pub kernel: Kernel,
+    /// Courant factor of the signal-speed time step (default 0.3).
+    #[serde(default = "courant_default")]
+    pub courant: f64,
+    /// Factor of the force time step `dt = f (h / |a|)^{1/2}` (default 0.25).
+    #[serde(default = "force_factor_default")]
+    pub force_factor: f64,
+}
+
+/// Run length (`[run]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Run {
+    /// End time (> 0), code units.
+    pub t_end: f64,
+    /// Number of equally spaced snapshots after the initial one (≥ 1); snapshot 0 is t = 0.
+    pub snapshots: usize,
+    /// Stop with an error if the run needs more steps than this (default 10⁸).
+    #[serde(default = "max_steps_default")]
+    pub max_steps: u64,
+}
+
+/// NetCDF flavour of the snapshots.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum NetcdfFormat {
+    /// NetCDF-3 64-bit offset, pure Rust, always available.
+    Classic,
+    /// Compressed NetCDF-4 (needs the `netcdf4` build feature).
+    Netcdf4,
+}
+
+/// Outputs (`[output]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Output {
+    /// Run directory (default `runs/<name>`); `--out` overrides it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dir: Option<String>,
+    /// Snapshot format (default `classic`).
+    #[serde(default = "classic")]
+    pub format: NetcdfFormat,
+    /// Whether PNG plots are drawn (default true).
+    #[serde(default = "yes")]
+    pub plots: bool,
+}
+
+impl Default for Output {
+    fn default() -> Self {
+        Self {
+            dir: None,
+            format: NetcdfFormat::Classic,
+            plots: true,
+        }
+    }
+}
+
+impl Scene {
+    /// The nominal kinematic viscosity: `ζ c h / 8` for the SPH artificial-viscosity forms
+    /// (exact in the continuum limit for `sph-linear`; Monaghan's switch lowers the real
+    /// value), `None` for an inviscid scene or one without `[sph]`.
+    pub fn nominal_viscosity(&self) -> Option<f64> {
+        let sph = self.sph.as_ref()?;
+        match self.viscosity {
+            Viscosity::SphLinear { zeta, .. } | Viscosity::Monaghan { zeta, .. } => {
+                Some(zeta * self.eos.sound_speed * sph.h / 8.0)
+            }
+            Viscosity::None {} => None,
+        }
+    }
+
+    /// The initial radial drift the disk asks for.
+    pub fn drift(&self) -> Drift {
+        match self.disk {
+            Disk::GaussianRing { drift, .. } | Disk::PowerLaw { drift, .. } => drift,
+            Disk::Empty {} => Drift::None,
+        }
+    }
+
+    /// The run directory: `output.dir`, or `runs/<name>`.
+    pub fn output_dir(&self) -> String {
+        self.output
+            .dir
+            .clone()
+            .unwrap_or_else(|| format!("runs/{}", self.name))
+    }
+
+    /// The resolved scene (every default filled in) as TOML.
+    pub fn to_toml(&self) -> String {
+        toml::to_string_pretty(self).unwrap_or_else(|e| format!("# could not serialise: {e}\n"))
+    }
+}
+
+fn one() -> f64 {
+    1.0
+}
+fn two() -> f64 {
+    2.0
+}
+fn yes() -> bool {
+    true
+}
+fn eta_default() -> f64 {
+    0.1
+}
+fn h_factor_default() -> f64 {
+    1.2
+}
+fn courant_default() -> f64 {
+    0.3
+}
+fn force_factor_default() -> f64 {
+    0.25
+}
+fn max_steps_default() -> u64 {
+    100_000_000
+}
+fn isothermal() -> EosKind {
+    EosKind::Isothermal
+}
+fn fixed() -> Smoothing {
+    Smoothing::Fixed
+}
+fn cubic_spline() -> Kernel {
+    Kernel::CubicSpline
+}
+fn classic() -> NetcdfFormat {
+    NetcdfFormat::Classic
+}
