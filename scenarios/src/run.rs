@@ -14,7 +14,8 @@ use crate::Failure;
 use crate::plots;
 use crate::ring_analysis::{self, RingSnapshot};
 
-/// Samples of the time series per run, at least (rounded up to a multiple of the snapshots).
+/// Samples of the time series per run, at least (rounded up to a multiple of the snapshots);
+/// each is taken at the end of the first step past its time.
 const SERIES_SAMPLES: usize = 200;
 
 /// What a finished run leaves behind.
@@ -85,8 +86,9 @@ pub fn run_scene(
         ),
     ];
     let n_snap = scene.run.snapshots;
-    let per_snapshot = SERIES_SAMPLES.div_ceil(n_snap);
-    let n_samples = n_snap * per_snapshot;
+    // The series is sampled at the end of the first step past each sample time (so sampling
+    // never shortens a step), and at every snapshot.
+    let n_samples = SERIES_SAMPLES.div_ceil(n_snap) * n_snap;
     let t_end = scene.run.t_end;
 
     let mut series = Series::default();
@@ -102,9 +104,9 @@ pub fn run_scene(
     let bar = progress_bar(progress, t_end);
     let started = Instant::now();
     let mut last_draw = Instant::now();
-    let mut last_good = 0;
-    for j in 1..=n_samples {
-        let t = t_end * j as f64 / n_samples as f64;
+    let mut next_sample = 1;
+    for k in 1..=n_snap {
+        let t = t_end * k as f64 / n_snap as f64;
         while sim.time() < t {
             let step = sim.step_towards(t).and_then(|r| {
                 if sim.steps() > scene.run.max_steps {
@@ -128,8 +130,15 @@ pub fn run_scene(
                     .map_err(io)?;
                 return Err(Failure::Numerical(format!(
                     "{e}; the last good snapshot is {}",
-                    dir.join(snapshot_file_name(last_good)).display()
+                    dir.join(snapshot_file_name(k - 1)).display()
                 )));
+            }
+            let sample_time = t_end * next_sample as f64 / n_samples as f64;
+            if sim.time() >= sample_time && sim.time() < t {
+                record(&sim, &mut series, &mut impulses);
+                while t_end * next_sample as f64 / n_samples as f64 <= sim.time() {
+                    next_sample += 1;
+                }
             }
             if last_draw.elapsed() > Duration::from_millis(200) {
                 last_draw = Instant::now();
@@ -143,13 +152,11 @@ pub fn run_scene(
             }
         }
         record(&sim, &mut series, &mut impulses);
-        if j % per_snapshot == 0 {
-            last_good = j / per_snapshot;
-            write_snapshot(&sim, dir, last_good, &meta, format, &mut ring_snaps)?;
-            series
-                .write(&dir.join("series.nc"), &meta, format)
-                .map_err(io)?;
-        }
+        next_sample = k * n_samples / n_snap + 1;
+        write_snapshot(&sim, dir, k, &meta, format, &mut ring_snaps)?;
+        series
+            .write(&dir.join("series.nc"), &meta, format)
+            .map_err(io)?;
     }
     bar.finish_and_clear();
     let wall = started.elapsed().as_secs_f64();

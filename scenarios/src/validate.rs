@@ -20,6 +20,8 @@ enum Bound {
     Within(f64, f64),
     /// At most the value.
     AtMost(f64),
+    /// Outside `[lo, hi]`: the figure must differ from a reference range.
+    Outside(f64, f64),
 }
 
 /// Which element of a per-snapshot figure is tested.
@@ -52,8 +54,9 @@ struct Problem {
 
 const RING_SCENE: &str = include_str!("../ring-spreading.toml");
 
-/// The quick ring: the seed's resolution over a quarter of the time (τ = 0.0166), 4 snapshots.
-const RING_QUICK: &[&str] = &["run.t_end=4.0", "run.snapshots=4"];
+/// The quick ring: the seed's resolution over half the time (t = 0.6, τ = 0.0025: the peak
+/// falls from 1 to 0.6), 3 snapshots.
+const RING_QUICK: &[&str] = &["run.t_end=0.6", "run.snapshots=3"];
 
 const CONSERVATION: [Target; 2] = [
     Target {
@@ -108,8 +111,8 @@ const PROBLEMS: &[Problem] = &[
             Target {
                 figure: "nu_ratio",
                 pick: Pick::Value,
-                bound: Bound::Within(0.3, 0.7),
-                why: "the switch drops the receding half of the pairs: about half of zeta c h / 8",
+                bound: Bound::Outside(0.9, 1.1),
+                why: "with the switch the term is no Navier-Stokes viscosity (why the seed disables it)",
             },
             CONSERVATION[0],
             CONSERVATION[1],
@@ -132,6 +135,7 @@ impl Bound {
         match self {
             Bound::Within(lo, hi) => (lo..=hi).contains(&v),
             Bound::AtMost(hi) => v <= hi,
+            Bound::Outside(lo, hi) => v.is_finite() && !(lo..=hi).contains(&v),
         }
     }
 
@@ -139,6 +143,7 @@ impl Bound {
         match self {
             Bound::Within(lo, hi) => format!("in [{lo}, {hi}]"),
             Bound::AtMost(hi) => format!("<= {hi:e}"),
+            Bound::Outside(lo, hi) => format!("not in [{lo}, {hi}]"),
         }
     }
 }

@@ -1,0 +1,140 @@
+//! The seed's ring test as a user runs it: `roche validate ring-spreading --quick`, then the
+//! run directory read back. Targets (REFERENCES 1.6, 1.7; Murray 1996 §3):
+//! - ν_measured / (ζ c h / 8) within ±10%, the seed's own statement of agreement;
+//! - angular momentum conserved to 1e-12 relative (antisymmetric central pair forces and
+//!   leapfrog: only round-off changes it; ~100 steps × 22,400 particles of round-off is
+//!   ~1e-14);
+//! - L1 error of Σ below 5% at every snapshot (the smoothed analytic profile is exact for
+//!   the laid-down ring; 5% allows the particle noise seen at the seed's resolution).
+
+use roche_io::{FigureValue, ParticleSnapshot, read_summary};
+mod common;
+use common::{roche, stderr, stdout, workspace_root};
+
+fn number(summary: &roche_io::Summary, name: &str) -> f64 {
+    match summary.get(name).map(|f| &f.value) {
+        Some(FigureValue::Number(v)) => *v,
+        other => panic!("{name}: {other:?}"),
+    }
+}
+
+#[test]
+fn quick_ring_meets_the_seed_targets_and_leaves_a_complete_run_directory() {
+    let dir = tempfile::tempdir().unwrap();
+    let json = dir.path().join("validate.json");
+    let out = roche(
+        &workspace_root(),
+        &[
+            "validate",
+            "ring-spreading",
+            "--quick",
+            "--json",
+            json.to_str().unwrap(),
+            "--out",
+            dir.path().to_str().unwrap(),
+        ],
+    );
+    let text = stdout(&out);
+    assert!(
+        out.status.success(),
+        "validate failed:\n{text}\n{}",
+        stderr(&out)
+    );
+    assert!(text.contains("nu_ratio") && text.contains("pass"), "{text}");
+    assert!(text.contains(" 0 failed"), "{text}");
+    let report = std::fs::read_to_string(&json).unwrap();
+    assert!(report.contains("\"ring-spreading\"") && !report.contains("\"pass\": false"));
+
+    let run = dir.path().join("ring-spreading");
+    let summary = read_summary(&run.join("summary.json")).unwrap();
+    let ratio = number(&summary, "nu_ratio");
+    assert!((0.9..=1.1).contains(&ratio), "nu_ratio = {ratio}");
+    assert!(number(&summary, "angular_momentum_rel_drift") <= 1e-12);
+    assert!(number(&summary, "linear_momentum_drift") <= 1e-12);
+    match summary.get("l1_error").map(|f| &f.value) {
+        Some(FigureValue::Numbers(l1)) => {
+            assert_eq!(l1.len(), 4, "one L1 error per snapshot");
+            assert!(l1.iter().all(|&e| e < 0.05), "{l1:?}");
+        }
+        other => panic!("l1_error: {other:?}"),
+    }
+
+    // Every file of the run directory is there and complete; no temporary files remain.
+    for f in [
+        "scene.toml",
+        "series.nc",
+        "summary.json",
+        "ring.png",
+        "conservation.png",
+        "particles.png",
+        "snap-0000.nc",
+        "snap-0003.nc",
+    ] {
+        assert!(run.join(f).is_file(), "{f} missing");
+    }
+    let leftovers: Vec<_> = std::fs::read_dir(&run)
+        .unwrap()
+        .flatten()
+        .filter(|e| e.file_name().to_string_lossy().contains(".tmp-"))
+        .collect();
+    assert!(leftovers.is_empty(), "temporary files left: {leftovers:?}");
+
+    // The last snapshot holds the particles at t_end = 0.6 with the seed's particle count.
+    let snap = ParticleSnapshot::read(&run.join("snap-0003.nc")).unwrap();
+    assert_eq!(snap.x.len(), 22_400);
+    assert!((snap.time - 0.6).abs() < 1e-12, "time = {}", snap.time);
+    let mass: f64 = snap.mass.iter().sum();
+    // 21 rings, each the mass of its annulus: together Σ0 ∫ exp(-(r-r0)²/l²) 2πr dr over the
+    // annuli r0 ± 2.1 l, i.e. 2π r0 l √π erf(2.1) = 0.235940 (symmetric about r0), up to the
+    // midpoint-rule error of one ring per annulus (~1e-4).
+    assert!((mass / 0.235_940 - 1.0).abs() < 5e-4, "mass = {mass}");
+
+    // `roche info` describes the run directory and a snapshot in words.
+    let info = roche(&workspace_root(), &["info", run.to_str().unwrap()]);
+    let info_text = stdout(&info);
+    assert!(info.status.success());
+    assert!(
+        info_text.contains("4 snapshots") && info_text.contains("nu_ratio"),
+        "{info_text}"
+    );
+    let info = roche(
+        &workspace_root(),
+        &["info", run.join("snap-0000.nc").to_str().unwrap()],
+    );
+    let info_text = stdout(&info);
+    assert!(info.status.success(), "{}", stderr(&info));
+    assert!(
+        info_text.contains("particle") && info_text.contains("density"),
+        "{info_text}"
+    );
+}
+
+/// With the `netcdf4` feature the same run writes compressed NetCDF-4, which reads back.
+#[cfg(feature = "netcdf4")]
+#[test]
+fn netcdf4_snapshots_round_trip_through_the_cli() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = workspace_root().join("scenarios/ring-spreading.toml");
+    let out = roche(
+        dir.path(),
+        &[
+            "run",
+            scene.to_str().unwrap(),
+            "--out",
+            "nc4",
+            "--set",
+            "output.format=netcdf4",
+            "--set",
+            "run.t_end=0.05",
+            "--set",
+            "run.snapshots=1",
+        ],
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    let path = dir.path().join("nc4/snap-0001.nc");
+    let magic = std::fs::read(&path).unwrap();
+    assert_eq!(&magic[..4], b"\x89HDF", "not a NetCDF-4 file");
+    let snap = ParticleSnapshot::read(&path).unwrap();
+    assert_eq!(snap.x.len(), 22_400);
+    assert!((snap.time - 0.05).abs() < 1e-12);
+}
