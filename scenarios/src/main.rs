@@ -4,10 +4,14 @@
 //! bad arguments, unwritable output), reported before any work starts; 3 a numerical failure
 //! during a run (the last good snapshot is kept).
 
+mod grid_plots;
+mod grid_run;
+mod grid_validation;
 mod info;
 mod plots;
 mod ring_analysis;
 mod run;
+mod study;
 mod validate;
 
 use std::path::PathBuf;

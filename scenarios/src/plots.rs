@@ -53,7 +53,7 @@ fn colour(i: usize, n: usize) -> RGBColor {
     RGBColor(lerp(20.0, 230.0), lerp(60.0, 80.0), lerp(160.0, 30.0))
 }
 
-/// `ring.png`: the analytic Σ(r) with ν = ζ c h / 8 as lines and the SPH profiles as points
+/// `ring.png`: the analytic Σ(r) with the scene's ν as lines and the measured profiles as points
 /// at each snapshot, as in the seed's Figure 1.
 pub fn ring_profiles(path: &Path, scene: &Scene, ring: &RingAnalysis) -> Result<(), IoError> {
     let centres = ring.bins.centres();
@@ -70,8 +70,9 @@ pub fn ring_profiles(path: &Path, scene: &Scene, ring: &RingAnalysis) -> Result<
     let n = ring.times.len();
     png(path, (1100, 750), |root| {
         let caption = format!(
-            "{}: SPH (points) vs analytic, nu = zeta c h/8 = {:.3e} (lines); fitted nu/predicted = {:.3}",
+            "{}: {} (points) vs analytic, nu = {:.3e} (lines); fitted nu/predicted = {:.3}",
             scene.name,
+            ring.method,
             ring.nu_predicted,
             ring.nu_ratio()
         );

@@ -32,10 +32,33 @@ pub struct RingSnapshot {
     pub mass: Vec<f64>,
 }
 
+/// The profiles a solver hands the ring measurement.
+pub enum RingProfiles<'a> {
+    /// SPH particles, binned by Gaussian smoothing of width `smoothing` (the scene's h).
+    Particles {
+        /// One entry per snapshot.
+        snaps: &'a [RingSnapshot],
+        /// Radial smoothing width.
+        smoothing: f64,
+    },
+    /// Azimuthally averaged Σ on a polar mesh, compared unsmoothed.
+    Mesh {
+        /// Snapshot times.
+        times: &'a [f64],
+        /// Radial cell edges.
+        edges: &'a [f64],
+        /// Σ per snapshot, per radial cell.
+        sigma: &'a [Vec<f64>],
+    },
+}
+
 /// The measured and analytic profiles and the fitted viscosity.
 pub struct RingAnalysis {
-    /// `ζ c h / 8`, the continuum viscosity of the linear term (seed eq. 7).
+    /// The viscosity the scene asks for: `ζ c h / 8` for the SPH linear term (seed eq. 7),
+    /// the explicit ν of the grid solver.
     pub nu_predicted: f64,
+    /// Which solver made the profiles (`"SPH"` or `"grid"`).
+    pub method: &'static str,
     /// The least-squares ν_eff.
     pub nu_measured: f64,
     /// RMS residual of the fit (surface-density units).
@@ -65,7 +88,8 @@ pub struct AnalyticRing {
     width: f64,
     half_extent: f64,
     rule: GaussLegendre,
-    smoothing: f64,
+    /// Radial smoothing width of the compared profiles (`None`: unsmoothed).
+    smoothing: Option<f64>,
     smoothing_rule: GaussLegendre,
 }
 
@@ -85,20 +109,23 @@ impl AnalyticRing {
         )
     }
 
-    /// Σ(r, t) smoothed radially like the particle profiles.
+    /// Σ(r, t) smoothed radially like the measured profiles.
     pub fn smoothed(&self, r: f64, nu: f64, t: f64) -> f64 {
-        smooth_profile(
-            |rr| self.surface_density(rr, nu, t),
-            r,
-            self.smoothing,
-            &self.smoothing_rule,
-        )
+        match self.smoothing {
+            Some(w) => smooth_profile(
+                |rr| self.surface_density(rr, nu, t),
+                r,
+                w,
+                &self.smoothing_rule,
+            ),
+            None => self.surface_density(r, nu, t),
+        }
     }
 }
 
-/// The ring measurement for a Gaussian-ring scene with an SPH artificial viscosity, or
-/// `None` when the scene is not a ring test.
-pub fn analyse(scene: &Scene, snaps: &[RingSnapshot]) -> Option<RingAnalysis> {
+/// The ring measurement for a Gaussian-ring scene with a constant (or SPH linear)
+/// viscosity, or `None` when the scene is not a ring test.
+pub fn analyse(scene: &Scene, profiles: RingProfiles<'_>) -> Option<RingAnalysis> {
     let Disk::GaussianRing {
         sigma0,
         r0,
@@ -109,37 +136,65 @@ pub fn analyse(scene: &Scene, snaps: &[RingSnapshot]) -> Option<RingAnalysis> {
     else {
         return None;
     };
-    let sph = scene.sph.as_ref()?;
     let nu_predicted = scene.nominal_viscosity()?;
+    let (smoothing, method) = match profiles {
+        RingProfiles::Particles { smoothing, .. } => (Some(smoothing), "SPH"),
+        RingProfiles::Mesh { .. } => (None, "grid"),
+    };
     let analytic = AnalyticRing {
         sigma0,
         r0,
         width,
         half_extent: truncate * width,
         rule: GaussLegendre::new(GAUSSIAN_RING_NODES),
-        smoothing: sph.h,
+        smoothing,
         smoothing_rule: GaussLegendre::new(SMOOTHING_NODES),
     };
-    let t_end = snaps.last()?.time;
-    // Sample every smoothing length out to where the analytic profile at the end has fallen
-    // by ~e^-8: ±(extent + 4 (12 ν t)^½), plus the smoothing.
-    let reach = truncate * width + 4.0 * (12.0 * nu_predicted * t_end).sqrt() + 4.0 * sph.h;
-    let (lo, hi) = ((r0 - reach).max(0.0), r0 + reach);
-    let n_bins = (((hi - lo) / sph.h).round() as usize).max(4);
-    let bins = RadialBins::uniform(lo, hi, n_bins);
+    let (times, bins, measured, mass0) = match profiles {
+        RingProfiles::Particles { snaps, smoothing } => {
+            let t_end = snaps.last()?.time;
+            // Sample every smoothing length out to where the analytic profile at the end has
+            // fallen by ~e^-8: ±(extent + 4 (12 ν t)^½), plus the smoothing.
+            let reach =
+                truncate * width + 4.0 * (12.0 * nu_predicted * t_end).sqrt() + 4.0 * smoothing;
+            let (lo, hi) = ((r0 - reach).max(0.0), r0 + reach);
+            let n_bins = (((hi - lo) / smoothing).round() as usize).max(4);
+            let bins = RadialBins::uniform(lo, hi, n_bins);
+            let centres = bins.centres();
+            let measured: Vec<Vec<f64>> = snaps
+                .iter()
+                .map(|s| smoothed_surface_density(&s.x, &s.y, &s.mass, &centres, smoothing))
+                .collect();
+            let mass0: f64 = snaps.first()?.mass.iter().sum();
+            (
+                snaps.iter().map(|s| s.time).collect::<Vec<f64>>(),
+                bins,
+                measured,
+                mass0,
+            )
+        }
+        RingProfiles::Mesh {
+            times,
+            edges,
+            sigma,
+        } => {
+            let bins = RadialBins::from_edges(edges.to_vec());
+            let mass0: f64 = sigma
+                .first()?
+                .iter()
+                .zip(edges.windows(2))
+                .map(|(s, e)| s * std::f64::consts::PI * (e[1] * e[1] - e[0] * e[0]))
+                .sum();
+            (times.to_vec(), bins, sigma.to_vec(), mass0)
+        }
+    };
     let edges = bins.edges();
     let centres = bins.centres();
-
-    let measured: Vec<Vec<f64>> = snaps
-        .iter()
-        .map(|s| smoothed_surface_density(&s.x, &s.y, &s.mass, &centres, sph.h))
-        .collect();
-    let mass0: f64 = snaps[0].mass.iter().sum();
-    let samples: Vec<ProfileSample> = snaps
+    let samples: Vec<ProfileSample> = times
         .iter()
         .zip(&measured)
-        .map(|(s, m)| ProfileSample {
-            time: s.time,
+        .map(|(&time, m)| ProfileSample {
+            time,
             centres: centres.clone(),
             sigma: m.clone(),
         })
@@ -151,27 +206,29 @@ pub fn analyse(scene: &Scene, snaps: &[RingSnapshot]) -> Option<RingAnalysis> {
         Err(e) => (f64::NAN, f64::NAN, Some(e.to_string())),
     };
     let l1 = |nu: f64| -> Vec<f64> {
-        snaps
+        times
             .iter()
             .zip(&measured)
-            .map(|(s, m)| {
-                let exact: Vec<f64> = centres.iter().map(|&r| model(r, nu, s.time)).collect();
+            .map(|(&t, m)| {
+                let exact: Vec<f64> = centres.iter().map(|&r| model(r, nu, t)).collect();
                 l1_error(edges, m, &exact, mass0)
             })
             .collect()
     };
+    let (l1_predicted, l1_fitted) = (l1(nu_predicted), l1(nu_measured));
     Some(RingAnalysis {
         nu_predicted,
+        method,
         nu_measured,
         residual_rms,
         fit_error,
-        times: snaps.iter().map(|s| s.time).collect(),
-        tau: snaps
+        tau: times
             .iter()
-            .map(|s| 12.0 * nu_predicted * s.time / (r0 * r0))
+            .map(|&t| 12.0 * nu_predicted * t / (r0 * r0))
             .collect(),
-        l1_predicted: l1(nu_predicted),
-        l1_fitted: l1(nu_measured),
+        times,
+        l1_predicted,
+        l1_fitted,
         bins,
         measured,
         analytic,
@@ -195,13 +252,17 @@ impl RingAnalysis {
             "nu_predicted",
             self.nu_predicted,
             "L2 T-1",
-            "zeta c h / 8: the continuum shear viscosity of the linear term (Murray 1996 eq. 7)",
+            if self.method == "SPH" {
+                "zeta c h / 8: the continuum shear viscosity of the linear term (Murray 1996 eq. 7)"
+            } else {
+                "the explicit kinematic viscosity of the scene"
+            },
         );
         s.push(
             "nu_measured",
             self.nu_measured,
             "L2 T-1",
-            "least-squares nu_eff of the analytic ring solution to the SPH profiles (t > 0)",
+            "least-squares nu_eff of the analytic ring solution to the measured profiles (t > 0)",
         );
         s.push(
             "nu_ratio",
@@ -231,10 +292,23 @@ impl RingAnalysis {
             "12 nu_predicted t / r0^2 at each snapshot",
         );
         s.push(
+            "peak_surface_density",
+            self.measured
+                .iter()
+                .map(|m| m.iter().copied().fold(0.0, f64::max))
+                .collect::<Vec<f64>>(),
+            "M L-2",
+            "largest measured Sigma at each snapshot",
+        );
+        s.push(
             "l1_error",
             self.l1_predicted.clone(),
             "1",
-            "sum |Sigma_SPH - Sigma_exact| dA / M0 per snapshot (both smoothed radially by h), exact with nu_predicted",
+            if self.method == "SPH" {
+                "sum |Sigma_SPH - Sigma_exact| dA / M0 per snapshot (both smoothed radially by h), exact with nu_predicted"
+            } else {
+                "sum |Sigma_grid - Sigma_exact| dA / M0 per snapshot (azimuthal averages, unsmoothed), exact with nu_predicted"
+            },
         );
         s.push(
             "l1_error_fitted",

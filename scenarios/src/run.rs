@@ -16,7 +16,7 @@ use crate::ring_analysis::{self, RingSnapshot};
 
 /// Samples of the time series per run, at least (rounded up to a multiple of the snapshots);
 /// each is taken at the end of the first step past its time.
-const SERIES_SAMPLES: usize = 200;
+pub(crate) const SERIES_SAMPLES: usize = 200;
 
 /// What a finished run leaves behind.
 pub struct RunOutcome {
@@ -70,6 +70,9 @@ pub fn run_scene(
             "{origin}: `output.format` = \"netcdf4\" is not valid in this build: \"classic\", \
              or rebuild with `--features netcdf4`"
         )));
+    }
+    if scene.grid.is_some() {
+        return crate::grid_run::run_grid_scene(scene, origin, dir, progress, format);
     }
     let built = Instant::now();
     let mut sim = Simulation::new(scene).map_err(|e| Failure::User(format!("{origin}: {e}")))?;
@@ -198,7 +201,14 @@ pub fn run_scene(
     );
     conservation_figures(&series, &impulses, momentum_scale, &mut summary);
 
-    let ring = ring_analysis::analyse(scene, &ring_snaps);
+    let smoothing = scene.sph.as_ref().map_or(0.0, |s| s.h);
+    let ring = ring_analysis::analyse(
+        scene,
+        ring_analysis::RingProfiles::Particles {
+            snaps: &ring_snaps,
+            smoothing,
+        },
+    );
     if let Some(ring) = &ring {
         ring.push_figures(&mut summary);
     }
@@ -218,7 +228,7 @@ pub fn run_scene(
 
 /// Creates the run directory and removes a previous run's files from it (only the kinds of
 /// file a run writes), so that every file present belongs to this run.
-fn prepare_dir(dir: &Path) -> Result<(), Failure> {
+pub(crate) fn prepare_dir(dir: &Path) -> Result<(), Failure> {
     std::fs::create_dir_all(dir).map_err(|e| {
         Failure::User(format!(
             "cannot create the run directory {}: {e}",
@@ -327,7 +337,7 @@ fn conservation_figures(
     );
 }
 
-fn progress_bar(show: bool, t_end: f64) -> ProgressBar {
+pub(crate) fn progress_bar(show: bool, t_end: f64) -> ProgressBar {
     if !show {
         return ProgressBar::hidden();
     }

@@ -11,7 +11,9 @@ use roche_io::{FigureValue, Summary};
 use roche_scene::Scene;
 
 use crate::Failure;
+use crate::grid_validation;
 use crate::run::run_scene;
+use crate::study::{Study, run_study};
 
 /// How a figure is compared with its target.
 #[derive(Debug, Clone, Copy)]
@@ -22,6 +24,8 @@ enum Bound {
     AtMost(f64),
     /// Outside `[lo, hi]`: the figure must differ from a reference range.
     Outside(f64, f64),
+    /// At least the value.
+    AtLeast(f64),
 }
 
 /// Which element of a per-snapshot figure is tested.
@@ -31,6 +35,8 @@ enum Pick {
     Value,
     /// The largest entry of a list.
     Max,
+    /// The last entry of a list (the last snapshot).
+    Last,
 }
 
 /// One target: figure, what to test, and why that is the target.
@@ -46,10 +52,20 @@ struct Target {
 struct Problem {
     name: &'static str,
     about: &'static str,
-    scene: &'static str,
-    overrides: &'static [&'static str],
-    quick: &'static [&'static str],
+    kind: Kind,
     targets: &'static [Target],
+}
+
+/// How a problem runs.
+enum Kind {
+    /// One scene with overrides (and more overrides for `--quick`).
+    Single {
+        scene: &'static str,
+        overrides: &'static [&'static str],
+        quick: &'static [&'static str],
+    },
+    /// A convergence study: every variant at every resolution (see [`crate::study`]).
+    Study(fn(bool) -> Study),
 }
 
 const RING_SCENE: &str = include_str!("../ring-spreading.toml");
@@ -73,13 +89,113 @@ const CONSERVATION: [Target; 2] = [
     },
 ];
 
+/// A first-order scheme smears a contact over a width growing as (Δx t)^½, so its L1 error
+/// falls at least as N^-½ (shocks stay a few cells wide and fall as N^-1).
+const FIRST_ORDER_WHY: &str =
+    "first order: contacts smear as (dx t)^1/2, so L1 falls at least as N^-1/2";
+/// A second-order TVD scheme spreads a contact as N^-⅔ (Harten 1977).
+const SECOND_ORDER_WHY: &str =
+    "second-order TVD: contacts spread as N^-2/3, shocks converge as N^-1";
+
+const SOD_TARGETS: [Target; 6] = [
+    Target {
+        figure: "osher.first.convergence_order",
+        pick: Pick::Value,
+        bound: Bound::AtLeast(0.45),
+        why: FIRST_ORDER_WHY,
+    },
+    Target {
+        figure: "osher.second.convergence_order",
+        pick: Pick::Value,
+        bound: Bound::AtLeast(0.65),
+        why: SECOND_ORDER_WHY,
+    },
+    Target {
+        figure: "hllc.first.convergence_order",
+        pick: Pick::Value,
+        bound: Bound::AtLeast(0.45),
+        why: FIRST_ORDER_WHY,
+    },
+    Target {
+        figure: "hllc.second.convergence_order",
+        pick: Pick::Value,
+        bound: Bound::AtLeast(0.65),
+        why: SECOND_ORDER_WHY,
+    },
+    Target {
+        figure: "exact.first.convergence_order",
+        pick: Pick::Value,
+        bound: Bound::AtLeast(0.45),
+        why: FIRST_ORDER_WHY,
+    },
+    Target {
+        figure: "exact.second.convergence_order",
+        pick: Pick::Value,
+        bound: Bound::AtLeast(0.65),
+        why: SECOND_ORDER_WHY,
+    },
+];
+
+const TORO_TARGETS: [Target; 8] = [
+    Target {
+        figure: "test2.osher.first.convergence_order",
+        pick: Pick::Value,
+        bound: Bound::AtLeast(0.45),
+        why: FIRST_ORDER_WHY,
+    },
+    Target {
+        figure: "test2.osher.second.convergence_order",
+        pick: Pick::Value,
+        bound: Bound::AtLeast(0.65),
+        why: SECOND_ORDER_WHY,
+    },
+    Target {
+        figure: "test3.osher.first.convergence_order",
+        pick: Pick::Value,
+        bound: Bound::AtLeast(0.45),
+        why: FIRST_ORDER_WHY,
+    },
+    Target {
+        figure: "test3.osher.second.convergence_order",
+        pick: Pick::Value,
+        bound: Bound::AtLeast(0.65),
+        why: SECOND_ORDER_WHY,
+    },
+    Target {
+        figure: "test4.osher.first.convergence_order",
+        pick: Pick::Value,
+        bound: Bound::AtLeast(0.45),
+        why: FIRST_ORDER_WHY,
+    },
+    Target {
+        figure: "test4.osher.second.convergence_order",
+        pick: Pick::Value,
+        bound: Bound::AtLeast(0.65),
+        why: SECOND_ORDER_WHY,
+    },
+    Target {
+        figure: "test5.osher.first.convergence_order",
+        pick: Pick::Value,
+        bound: Bound::AtLeast(0.45),
+        why: FIRST_ORDER_WHY,
+    },
+    Target {
+        figure: "test5.osher.second.convergence_order",
+        pick: Pick::Value,
+        bound: Bound::AtLeast(0.65),
+        why: SECOND_ORDER_WHY,
+    },
+];
+
 const PROBLEMS: &[Problem] = &[
     Problem {
         name: "ring-spreading",
         about: "Murray (1996) Fig. 1: Gaussian ring, linear SPH viscosity, switch off",
-        scene: RING_SCENE,
-        overrides: &[],
-        quick: RING_QUICK,
+        kind: Kind::Single {
+            scene: RING_SCENE,
+            overrides: &[],
+            quick: RING_QUICK,
+        },
         targets: &[
             Target {
                 figure: "nu_ratio",
@@ -100,13 +216,15 @@ const PROBLEMS: &[Problem] = &[
     Problem {
         name: "ring-spreading-monaghan",
         about: "the same ring with Monaghan's viscosity (switch on, beta = 2), for contrast",
-        scene: RING_SCENE,
-        overrides: &[
-            "name=ring-spreading-monaghan",
-            "viscosity.kind=monaghan",
-            "viscosity.beta=2.0",
-        ],
-        quick: RING_QUICK,
+        kind: Kind::Single {
+            scene: RING_SCENE,
+            overrides: &[
+                "name=ring-spreading-monaghan",
+                "viscosity.kind=monaghan",
+                "viscosity.beta=2.0",
+            ],
+            quick: RING_QUICK,
+        },
         targets: &[
             Target {
                 figure: "nu_ratio",
@@ -116,6 +234,129 @@ const PROBLEMS: &[Problem] = &[
             },
             CONSERVATION[0],
             CONSERVATION[1],
+        ],
+    },
+    Problem {
+        name: "sod",
+        about: "Sod shock tube, every Riemann solver, first and second order, N = 100-800",
+        kind: Kind::Study(grid_validation::sod_study),
+        targets: &SOD_TARGETS,
+    },
+    Problem {
+        name: "toro",
+        about: "Toro tests 2-5 (123, left and right blast, shock collision), N = 100-800",
+        kind: Kind::Study(grid_validation::toro_study),
+        targets: &TORO_TARGETS,
+    },
+    Problem {
+        name: "keplerian-convergence",
+        about: "steady pressure-supported Keplerian disk, 10 inner orbits, n_r = 32-256",
+        kind: Kind::Study(grid_validation::keplerian_study),
+        targets: &[
+            Target {
+                figure: "osher.second.convergence_order",
+                pick: Pick::Value,
+                bound: Bound::AtLeast(1.9),
+                why: "second-order scheme on a smooth steady flow",
+            },
+            Target {
+                figure: "hllc.second.convergence_order",
+                pick: Pick::Value,
+                bound: Bound::AtLeast(1.9),
+                why: "second-order scheme on a smooth steady flow",
+            },
+        ],
+    },
+    Problem {
+        name: "well-balanced",
+        about: "uniform gas at rest on the polar mesh, >= 1000 steps",
+        kind: Kind::Single {
+            scene: grid_validation::WELL_BALANCED_SCENE,
+            overrides: &[],
+            quick: &[],
+        },
+        targets: &[
+            Target {
+                figure: "max_deviation",
+                pick: Pick::Value,
+                bound: Bound::AtMost(1e-13),
+                why: "the geometric source balances the pressure fluxes to round-off",
+            },
+            Target {
+                figure: "steps",
+                pick: Pick::Value,
+                bound: Bound::AtLeast(1000.0),
+                why: "the issue's 1000 steps",
+            },
+        ],
+    },
+    Problem {
+        name: "conservation",
+        about: "disk between reflecting walls in a point-mass potential, 10 inner orbits",
+        kind: Kind::Single {
+            scene: grid_validation::CONSERVATION_SCENE,
+            overrides: &[],
+            quick: &[],
+        },
+        targets: &[
+            Target {
+                figure: "mass_rel_drift",
+                pick: Pick::Value,
+                bound: Bound::AtMost(1e-12),
+                why: "flux form with zero mass flux through walls: round-off only",
+            },
+            Target {
+                figure: "angular_momentum_rel_drift",
+                pick: Pick::Value,
+                bound: Bound::AtMost(1e-12),
+                why: "angular momentum Sigma r v_phi in flux form, no torque in an axisymmetric potential",
+            },
+        ],
+    },
+    Problem {
+        name: "ring-spreading-grid",
+        about: "a viscous ring in the thin-disk regime (l = 0.1: l^2/nu = 40 >> 1/Omega) on the grid",
+        kind: Kind::Single {
+            scene: grid_validation::RING_GRID_SCENE,
+            overrides: grid_validation::WIDE_RING,
+            quick: &["run.t_end=10.0", "run.snapshots=2"],
+        },
+        targets: &[
+            Target {
+                figure: "nu_ratio",
+                pick: Pick::Value,
+                bound: Bound::Within(0.98, 1.02),
+                why: "the explicit nu recovered within 2% (the issue's target)",
+            },
+            Target {
+                figure: "l1_error",
+                pick: Pick::Max,
+                bound: Bound::AtMost(0.02),
+                why: "profile within 2% of the LBP solution in L1 at every snapshot",
+            },
+        ],
+    },
+    Problem {
+        name: "ring-spreading-grid-seed",
+        about: "the seed's ring (l = 0.025) with explicit viscosity: full Navier-Stokes, not LBP",
+        kind: Kind::Single {
+            scene: grid_validation::RING_GRID_SCENE,
+            overrides: &[],
+            quick: &[],
+        },
+        targets: &[
+            Target {
+                figure: "peak_surface_density",
+                pick: Pick::Last,
+                bound: Bound::Within(0.3232, 0.3298),
+                why: "independent full-NS reference (Eulerian and Lagrangian, 1600 cells): 0.3265 at t = 1.2, +-1%",
+            },
+            Target {
+                figure: "nu_ratio",
+                pick: Pick::Value,
+                bound: Bound::Outside(0.9, 1.1),
+                why: "l^2/nu = 2.5 < 2 pi/Omega = 4.9: the ring is not quasi-static; the thin-disk peak is 0.384 at t = 1.2",
+            },
         ],
     },
 ];
@@ -136,6 +377,7 @@ impl Bound {
             Bound::Within(lo, hi) => (lo..=hi).contains(&v),
             Bound::AtMost(hi) => v <= hi,
             Bound::Outside(lo, hi) => v.is_finite() && !(lo..=hi).contains(&v),
+            Bound::AtLeast(lo) => v >= lo,
         }
     }
 
@@ -144,6 +386,7 @@ impl Bound {
             Bound::Within(lo, hi) => format!("in [{lo}, {hi}]"),
             Bound::AtMost(hi) => format!("<= {hi:e}"),
             Bound::Outside(lo, hi) => format!("not in [{lo}, {hi}]"),
+            Bound::AtLeast(lo) => format!(">= {lo}"),
         }
     }
 }
@@ -151,7 +394,9 @@ impl Bound {
 fn pick(summary: &Summary, t: &Target) -> f64 {
     match (summary.get(t.figure).map(|f| &f.value), t.pick) {
         (Some(FigureValue::Number(v)), _) => *v,
+        (Some(FigureValue::Integer(k)), _) => *k as f64,
         (Some(FigureValue::Numbers(v)), Pick::Max) => v.iter().copied().fold(f64::NAN, f64::max),
+        (Some(FigureValue::Numbers(v)), Pick::Last) => v.last().copied().unwrap_or(f64::NAN),
         _ => f64::NAN,
     }
 }
@@ -181,13 +426,7 @@ pub fn validate_command(
     let mut verdicts = Vec::new();
     let mut results = Vec::new();
     for problem in chosen {
-        let mut overrides: Vec<String> = problem.overrides.iter().map(|s| s.to_string()).collect();
-        if quick {
-            overrides.extend(problem.quick.iter().map(|s| s.to_string()));
-        }
         let origin = format!("validation problem {}", problem.name);
-        let scene = Scene::parse(problem.scene, &origin, &overrides)
-            .map_err(|e| Failure::User(e.to_string()))?;
         let dir = out.join(problem.name);
         eprintln!(
             "running {} ({}) into {}",
@@ -195,7 +434,22 @@ pub fn validate_command(
             problem.about,
             dir.display()
         );
-        let outcome = run_scene(&scene, &origin, &dir, true)?;
+        let outcome = match &problem.kind {
+            Kind::Single {
+                scene,
+                overrides,
+                quick: quick_overrides,
+            } => {
+                let mut set: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
+                if quick {
+                    set.extend(quick_overrides.iter().map(|s| s.to_string()));
+                }
+                let scene =
+                    Scene::parse(scene, &origin, &set).map_err(|e| Failure::User(e.to_string()))?;
+                run_scene(&scene, &origin, &dir, true)?
+            }
+            Kind::Study(plan) => run_study(&plan(quick), &origin, &dir)?,
+        };
         for t in problem.targets {
             let value = pick(&outcome.summary, t);
             verdicts.push(Verdict {

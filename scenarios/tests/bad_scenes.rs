@@ -103,9 +103,14 @@ fn unknown_variant_lists_the_valid_ones() {
 #[test]
 fn missing_required_key_is_named() {
     assert_rejected(
+        &GOOD.replace("r0 = 0.85\n", ""),
+        &[],
+        &["missing field `r0`"],
+    );
+    assert_rejected(
         &GOOD.replace("sound_speed = 0.2\n", ""),
         &[],
-        &["missing field `sound_speed`"],
+        &["`eos.sound_speed` = (missing)", "a number > 0"],
     );
 }
 

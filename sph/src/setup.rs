@@ -7,7 +7,7 @@
 //! from ring to ring so that no radial spokes line up.
 
 use roche_potential::PointMass;
-use roche_scene::{Disk, Drift, Scene};
+use roche_scene::{Disk, Drift, Scene, viscous_drift};
 
 use crate::error::SetupError;
 use crate::particles::Particles;
@@ -35,34 +35,11 @@ fn ring_radii(disk: &Disk, rings: usize) -> Result<(Vec<f64>, f64), SetupError> 
                 dr,
             ))
         }
-        Disk::Empty {} => Err(SetupError {
-            message: "disk.profile = \"empty\": the SPH solver has no particles to place".into(),
+        Disk::Empty {} | Disk::Uniform { .. } | Disk::ShockTube { .. } => Err(SetupError {
+            message: "the SPH solver lays particles for disk.profile = \"gaussian-ring\" or \
+                      \"power-law\" only"
+                .into(),
         }),
-    }
-}
-
-/// The viscous drift speed of the initial profile (Lynden-Bell & Pringle 1974; REFERENCES 1.1)
-/// for constant ν: `v_r = -3 ν (d ln Σ/dr + 1/(2r))`.
-fn viscous_drift(nu: f64, r: f64, dlnsigma_dlnr: f64) -> f64 {
-    -3.0 * nu * (dlnsigma_dlnr + 0.5) / r
-}
-
-/// `Σ(r)` and `d ln Σ / d ln r` of the initial profile.
-fn profile(disk: &Disk, r: f64) -> (f64, f64) {
-    match *disk {
-        Disk::GaussianRing {
-            sigma0, r0, width, ..
-        } => (
-            sigma0 * (-((r - r0) / width).powi(2)).exp(),
-            -2.0 * r * (r - r0) / (width * width),
-        ),
-        Disk::PowerLaw {
-            sigma0,
-            r_in,
-            index,
-            ..
-        } => (sigma0 * (r / r_in).powf(-index), -index),
-        Disk::Empty {} => (0.0, 0.0),
     }
 }
 
@@ -110,11 +87,11 @@ pub fn initial_particles(
 ) -> Result<Particles, SetupError> {
     let (radii, dr) = ring_radii(&scene.disk, rings)?;
     let counts = apportion(particles, &radii);
-    let c2 = scene.eos.sound_speed.powi(2);
+    let c2 = scene.eos.sound_speed_at(1.0).powi(2);
     let golden = 0.5 * (5f64.sqrt() - 1.0);
     let mut p = Particles::with_capacity(particles);
     for (k, (&r, &n)) in radii.iter().zip(&counts).enumerate() {
-        let (sigma, dlnsigma) = profile(&scene.disk, r);
+        let (sigma, dlnsigma) = scene.disk.surface_density(r);
         let ring_mass = std::f64::consts::TAU * r * dr * sigma;
         let m = ring_mass / n as f64;
         let v2 = gravity.gm / r

@@ -64,13 +64,15 @@ impl Physics {
         })?;
         let gravity = match scene.gravity {
             Gravity::PointMass { gm } => PointMass::new(gm),
-            Gravity::Binary { .. } => {
+            Gravity::Binary { .. } | Gravity::None {} => {
                 return Err(SetupError {
-                    message: "gravity.kind = \"binary\" is not available in the SPH solver yet"
-                        .into(),
+                    message: "the SPH solver needs gravity.kind = \"point-mass\"".into(),
                 });
             }
         };
+        let sound_speed = scene.eos.sound_speed.ok_or_else(|| SetupError {
+            message: "the SPH solver needs eos.sound_speed".into(),
+        })?;
         let viscosity = match scene.viscosity {
             Viscosity::SphLinear { zeta, eta } => {
                 ViscosityForm::Linear(LinearNoSwitch { zeta, eta })
@@ -79,6 +81,13 @@ impl Physics {
                 ViscosityForm::Monaghan(Monaghan { zeta, beta, eta })
             }
             Viscosity::None {} => ViscosityForm::None,
+            Viscosity::Constant { .. } | Viscosity::PowerLaw { .. } | Viscosity::Alpha { .. } => {
+                return Err(SetupError {
+                    message: "the SPH solver's viscosity is its artificial viscosity: \
+                              viscosity.kind = \"sph-linear\", \"monaghan\" or \"none\""
+                        .into(),
+                });
+            }
         };
         let smoothing = match sph.smoothing {
             Smoothing::Fixed => SmoothingLength::Fixed,
@@ -88,7 +97,7 @@ impl Physics {
         };
         Ok(Self {
             gravity: Some(gravity),
-            sound_speed: scene.eos.sound_speed,
+            sound_speed,
             pressure: scene.eos.pressure,
             viscosity,
             smoothing,

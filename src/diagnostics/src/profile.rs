@@ -49,6 +49,22 @@ impl RadialBins {
         Self { edges }
     }
 
+    /// Bins with the given edges (e.g. a mesh's radial cell edges).
+    ///
+    /// # Panics
+    /// If there are fewer than two edges, or they are not finite, non-negative and strictly
+    /// increasing.
+    pub fn from_edges(edges: Vec<f64>) -> Self {
+        assert!(
+            edges.len() >= 2
+                && edges[0] >= 0.0
+                && edges.iter().all(|e| e.is_finite())
+                && edges.windows(2).all(|w| w[0] < w[1]),
+            "RadialBins::from_edges needs >= 2 finite, non-negative, increasing edges"
+        );
+        Self { edges }
+    }
+
     /// The `n + 1` edges, increasing (lengths).
     pub fn edges(&self) -> &[f64] {
         &self.edges

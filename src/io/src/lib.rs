@@ -88,5 +88,8 @@ pub use dataset::{AttrValue, Dataset, Variable};
 pub use describe::describe;
 pub use error::IoError;
 pub use format::{Format, read_dataset, write_dataset};
-pub use schema::{CODE_UNITS, CONVENTIONS, ParticleSnapshot, Series, snapshot_file_name, source};
+pub use schema::{
+    CODE_UNITS, CONVENTIONS, GridCoordinates, GridSnapshot, ParticleSnapshot, Series,
+    snapshot_file_name, source,
+};
 pub use summary::{Figure, FigureValue, Summary, read_summary, write_summary};

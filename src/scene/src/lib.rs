@@ -36,11 +36,17 @@
 //! ```
 
 mod error;
+mod grid;
 mod overrides;
+mod profile;
 mod schema;
 mod validate;
 
 pub use error::{SceneError, SceneProblem};
+pub use grid::{
+    Boundary, GridConfig, Integrator, Limiter, MeshConfig, Reconstruction, Riemann, Spacing,
+};
+pub use profile::viscous_drift;
 pub use schema::{
     Disk, Drift, Eos, EosKind, Gravity, Kernel, NetcdfFormat, Output, Run, Scene, Smoothing,
     SphConfig, Viscosity,

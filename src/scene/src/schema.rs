@@ -3,6 +3,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::grid::GridConfig;
+
 /// A complete, typed scene. Build it with [`Scene::parse`] or [`Scene::from_path`], which
 /// also validate it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -24,9 +26,9 @@ pub struct Scene {
     /// Selects and configures the SPH solver.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sph: Option<SphConfig>,
-    /// Selects the grid solver (reserved: the grid solver is not built yet).
+    /// Selects and configures the grid solver.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub grid: Option<toml::Table>,
+    pub grid: Option<GridConfig>,
     /// Run length and snapshot cadence.
     pub run: Run,
     /// Where and how outputs are written.
@@ -50,6 +52,8 @@ pub enum Gravity {
         /// Mass ratio `M₂ / M₁` (> 0).
         q: f64,
     },
+    /// No gravity (the grid solver's gas-dynamics tests).
+    None {},
 }
 
 /// The initial disk (`[disk]`).
@@ -88,6 +92,28 @@ pub enum Disk {
     },
     /// No initial gas.
     Empty {},
+    /// Uniform gas (grid solver): density `density`, Cartesian velocity
+    /// `(velocity_x, velocity_y)`, pressure from the equation of state.
+    Uniform {
+        /// Density (> 0).
+        density: f64,
+        /// x velocity (default 0).
+        #[serde(default)]
+        velocity_x: f64,
+        /// y velocity (default 0).
+        #[serde(default)]
+        velocity_y: f64,
+    },
+    /// A Riemann problem along x (grid solver, Cartesian mesh, adiabatic gas): the states
+    /// `[density, velocity, pressure]` left and right of `x0`.
+    ShockTube {
+        /// `[ρ, u, P]` for `x < x0`.
+        left: [f64; 3],
+        /// `[ρ, u, P]` for `x > x0`.
+        right: [f64; 3],
+        /// Initial position of the discontinuity.
+        x0: f64,
+    },
 }
 
 /// The initial radial velocity of the disk.
@@ -111,7 +137,10 @@ pub enum Drift {
 pub enum EosKind {
     /// `P = c² Σ` with one sound speed everywhere.
     Isothermal,
-    /// `P = (γ - 1) Σ u` (reserved: not built yet).
+    /// `P = c(r)² Σ` with `c(r) = c₀ r^index` (grid solver): a disk of fixed aspect ratio
+    /// for `index = -1/2`.
+    LocallyIsothermal,
+    /// `P = (γ - 1) Σ e`, the energy equation carried (grid solver).
     Adiabatic,
 }
 
@@ -122,10 +151,16 @@ pub struct Eos {
     /// The equation of state (default `isothermal`).
     #[serde(default = "isothermal")]
     pub kind: EosKind,
-    /// Isothermal sound speed `c` (> 0), code units. The SPH artificial viscosity uses it
-    /// even when the pressure force is off.
-    pub sound_speed: f64,
-    /// Adiabatic index (reserved for `kind = "adiabatic"`).
+    /// Sound speed `c` (> 0), code units: the isothermal value, `c₀` (at r = 1) for
+    /// `locally-isothermal`, the initial adiabatic sound speed of a disk (`P = Σ c² / γ`)
+    /// for `adiabatic`. The SPH artificial viscosity uses it even when the pressure force is
+    /// off. Not used by a shock tube, which gives its pressures.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sound_speed: Option<f64>,
+    /// Power-law index of `c(r) ∝ r^index` for `locally-isothermal` (default -0.5).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sound_speed_index: Option<f64>,
+    /// Adiabatic index γ for `kind = "adiabatic"` (in (1, 3]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub gamma: Option<f64>,
     /// Whether the pressure force is computed (default true). `false` gives the seed's
@@ -158,6 +193,23 @@ pub enum Viscosity {
         /// Softening `η` of μ_ab in units of h (default 0.1).
         #[serde(default = "eta_default")]
         eta: f64,
+    },
+    /// Constant kinematic viscosity `ν` (grid solver: explicit Navier–Stokes stress).
+    Constant {
+        /// `ν` (> 0), code units.
+        nu: f64,
+    },
+    /// `ν = ν₀ r^index` (grid solver).
+    PowerLaw {
+        /// `ν₀`, the value at r = 1 (> 0).
+        nu0: f64,
+        /// Power-law index.
+        index: f64,
+    },
+    /// Shakura & Sunyaev (1973): `ν = α c² / Ω_K` (grid solver, point-mass gravity).
+    Alpha {
+        /// `α` (> 0).
+        alpha: f64,
     },
     /// No viscosity.
     None {},
@@ -257,16 +309,18 @@ impl Default for Output {
 }
 
 impl Scene {
-    /// The nominal kinematic viscosity: `ζ c h / 8` for the SPH artificial-viscosity forms
-    /// (exact in the continuum limit for `sph-linear`; Monaghan's switch lowers the real
-    /// value), `None` for an inviscid scene or one without `[sph]`.
+    /// The nominal constant kinematic viscosity: `ζ c h / 8` for the SPH
+    /// artificial-viscosity forms (exact in the continuum limit for `sph-linear`), `ν` for
+    /// `constant`; `None` for an inviscid scene, a radius-dependent ν, or an SPH form
+    /// without `[sph]`.
     pub fn nominal_viscosity(&self) -> Option<f64> {
-        let sph = self.sph.as_ref()?;
         match self.viscosity {
             Viscosity::SphLinear { zeta, .. } | Viscosity::Monaghan { zeta, .. } => {
-                Some(zeta * self.eos.sound_speed * sph.h / 8.0)
+                let sph = self.sph.as_ref()?;
+                Some(zeta * self.eos.sound_speed? * sph.h / 8.0)
             }
-            Viscosity::None {} => None,
+            Viscosity::Constant { nu } => Some(nu),
+            Viscosity::PowerLaw { .. } | Viscosity::Alpha { .. } | Viscosity::None {} => None,
         }
     }
 
@@ -274,7 +328,7 @@ impl Scene {
     pub fn drift(&self) -> Drift {
         match self.disk {
             Disk::GaussianRing { drift, .. } | Disk::PowerLaw { drift, .. } => drift,
-            Disk::Empty {} => Drift::None,
+            Disk::Empty {} | Disk::Uniform { .. } | Disk::ShockTube { .. } => Drift::None,
         }
     }
 

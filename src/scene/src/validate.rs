@@ -3,8 +3,9 @@
 use std::path::Path;
 
 use crate::error::{SceneError, SceneProblem};
+use crate::grid::{Boundary, GridConfig, MeshConfig};
 use crate::overrides;
-use crate::schema::{Disk, EosKind, Gravity, Scene, Viscosity};
+use crate::schema::{Disk, EosKind, Gravity, Scene, SphConfig, Viscosity};
 
 impl Scene {
     /// Reads, overrides and validates the scene in `path`.
@@ -70,10 +71,60 @@ impl Scene {
                 false,
                 "gravity.kind",
                 &format!("\"binary\" (q = {q})"),
-                "\"point-mass\": the binary potential is not available in this version",
+                "\"point-mass\" or \"none\": the binary potential is not available in this version",
             ),
+            Gravity::None {} => {}
+        }
+        self.check_disk(&mut c);
+        self.check_eos(&mut c);
+        self.check_viscosity(&mut c);
+
+        match (&self.sph, &self.grid) {
+            (None, None) => c.require(
+                false,
+                "sph",
+                "",
+                "a solver section is required: [sph] or [grid]",
+            ),
+            (Some(_), Some(_)) => c.require(
+                false,
+                "grid",
+                "",
+                "one solver per scene: remove [sph] or [grid]",
+            ),
+            (Some(sph), None) => self.check_sph(sph, &mut c),
+            (None, Some(grid)) => self.check_grid(grid, &mut c),
         }
 
+        c.require(
+            self.drift() == crate::schema::Drift::None || self.nominal_viscosity().is_some(),
+            "disk.drift",
+            "\"viscous\"",
+            "\"none\" unless the scene has a constant viscosity (the drift uses its ν)",
+        );
+
+        c.positive("run.t_end", self.run.t_end);
+        c.within_usize("run.snapshots", self.run.snapshots, 1, 100_000);
+        c.require(
+            self.run.max_steps >= 1,
+            "run.max_steps",
+            &self.run.max_steps.to_string(),
+            "an integer >= 1",
+        );
+        if let Some(dir) = &self.output.dir {
+            c.require(
+                !dir.trim().is_empty(),
+                "output.dir",
+                &format!("{dir:?}"),
+                "a non-empty path",
+            );
+        }
+        c.finish(file)
+    }
+}
+
+impl Scene {
+    fn check_disk(&self, c: &mut Checker) {
         match self.disk {
             Disk::GaussianRing {
                 sigma0,
@@ -117,26 +168,84 @@ impl Scene {
                 false,
                 "disk.profile",
                 "\"empty\"",
-                "\"gaussian-ring\" or \"power-law\": an empty disk needs mass injection, which is not available in this version",
+                "a profile with gas: an empty disk needs mass injection, which is not available in this version",
+            ),
+            Disk::Uniform {
+                density,
+                velocity_x,
+                velocity_y,
+            } => {
+                c.positive("disk.density", density);
+                c.finite("disk.velocity_x", velocity_x);
+                c.finite("disk.velocity_y", velocity_y);
+            }
+            Disk::ShockTube { left, right, x0 } => {
+                for (side, state) in [("left", left), ("right", right)] {
+                    let ok = state[0].is_finite()
+                        && state[0] > 0.0
+                        && state[1].is_finite()
+                        && state[2].is_finite()
+                        && state[2] > 0.0;
+                    c.require(
+                        ok,
+                        &format!("disk.{side}"),
+                        &format!("{state:?}"),
+                        "[density > 0, velocity, pressure > 0]",
+                    );
+                }
+                c.finite("disk.x0", x0);
+            }
+        }
+    }
+
+    fn check_eos(&self, c: &mut Checker) {
+        let shock_tube = matches!(self.disk, Disk::ShockTube { .. });
+        match self.eos.sound_speed {
+            Some(v) => c.positive("eos.sound_speed", v),
+            None => c.require(
+                shock_tube,
+                "eos.sound_speed",
+                "(missing)",
+                "a number > 0 (only a shock tube, which gives its pressures, goes without)",
             ),
         }
-
-        c.positive("eos.sound_speed", self.eos.sound_speed);
+        let gamma = self.eos.gamma;
+        let index = self.eos.sound_speed_index;
+        let none = |v: Option<f64>| v.map_or("(none)".to_string(), |v| v.to_string());
         match self.eos.kind {
-            EosKind::Isothermal => c.require(
-                self.eos.gamma.is_none(),
+            EosKind::Isothermal | EosKind::LocallyIsothermal => c.require(
+                gamma.is_none(),
                 "eos.gamma",
-                &format!("{}", self.eos.gamma.unwrap_or(f64::NAN)),
+                &none(gamma),
                 "no value: gamma applies only to kind = \"adiabatic\"",
             ),
-            EosKind::Adiabatic => c.require(
-                false,
-                "eos.kind",
-                "\"adiabatic\"",
-                "\"isothermal\": the adiabatic equation of state is not available in this version",
+            EosKind::Adiabatic => match gamma {
+                Some(g) => c.within("eos.gamma", g, 1.0, false, 3.0, "in (1, 3]"),
+                None => c.require(false, "eos.gamma", "(missing)", "a number in (1, 3]"),
+            },
+        }
+        match self.eos.kind {
+            EosKind::LocallyIsothermal => {
+                if let Some(q) = index {
+                    c.within("eos.sound_speed_index", q, -2.0, true, 2.0, "in [-2, 2]");
+                }
+            }
+            EosKind::Isothermal | EosKind::Adiabatic => c.require(
+                index.is_none(),
+                "eos.sound_speed_index",
+                &none(index),
+                "no value: the index applies only to kind = \"locally-isothermal\"",
             ),
         }
+        c.require(
+            self.eos.kind == EosKind::Adiabatic || !shock_tube,
+            "eos.kind",
+            &format!("{:?}", self.eos.kind),
+            "\"adiabatic\" for a shock tube (its states give pressures)",
+        );
+    }
 
+    fn check_viscosity(&self, c: &mut Checker) {
         match self.viscosity {
             Viscosity::SphLinear { zeta, eta } => {
                 c.positive("viscosity.zeta", zeta);
@@ -147,64 +256,230 @@ impl Scene {
                 c.within("viscosity.beta", beta, 0.0, true, 1e3, "in [0, 1000]");
                 c.within("viscosity.eta", eta, 0.0, false, 1.0, "in (0, 1]");
             }
-            Viscosity::None {} => {}
-        }
-
-        match (&self.sph, &self.grid) {
-            (None, None) => c.require(
-                false,
-                "sph",
-                "",
-                "a solver section is required: [sph] (or [grid], once the grid solver exists)",
-            ),
-            (_, Some(_)) => c.require(
-                false,
-                "grid",
-                "",
-                "the grid solver is not available in this version; use [sph]",
-            ),
-            (Some(sph), None) => {
-                c.within_usize("sph.particles", sph.particles, 1, 100_000_000);
-                c.within_usize("sph.rings", sph.rings, 1, sph.particles.max(1));
-                c.positive("sph.h", sph.h);
-                c.within("sph.h_factor", sph.h_factor, 0.5, true, 5.0, "in [0.5, 5]");
-                c.within("sph.courant", sph.courant, 0.0, false, 1.0, "in (0, 1]");
-                c.within(
-                    "sph.force_factor",
-                    sph.force_factor,
-                    0.0,
-                    false,
-                    1.0,
-                    "in (0, 1]",
+            Viscosity::Constant { nu } => c.positive("viscosity.nu", nu),
+            Viscosity::PowerLaw { nu0, index } => {
+                c.positive("viscosity.nu0", nu0);
+                c.within("viscosity.index", index, -4.0, true, 4.0, "in [-4, 4]");
+            }
+            Viscosity::Alpha { alpha } => {
+                c.within("viscosity.alpha", alpha, 0.0, false, 10.0, "in (0, 10]");
+                c.require(
+                    matches!(self.gravity, Gravity::PointMass { .. }),
+                    "viscosity.kind",
+                    "\"alpha\"",
+                    "a point-mass gravity for alpha (nu = alpha c^2 / Omega_K needs Omega_K)",
                 );
             }
+            Viscosity::None {} => {}
         }
-
-        c.require(
-            self.drift() == crate::schema::Drift::None || self.nominal_viscosity().is_some(),
-            "disk.drift",
-            "\"viscous\"",
-            "\"none\" unless the scene has a viscosity and an [sph] section (the drift uses its ν)",
-        );
-
-        c.positive("run.t_end", self.run.t_end);
-        c.within_usize("run.snapshots", self.run.snapshots, 1, 100_000);
-        c.require(
-            self.run.max_steps >= 1,
-            "run.max_steps",
-            &self.run.max_steps.to_string(),
-            "an integer >= 1",
-        );
-        if let Some(dir) = &self.output.dir {
-            c.require(
-                !dir.trim().is_empty(),
-                "output.dir",
-                &format!("{dir:?}"),
-                "a non-empty path",
-            );
-        }
-        c.finish(file)
     }
+
+    fn check_sph(&self, sph: &SphConfig, c: &mut Checker) {
+        c.within_usize("sph.particles", sph.particles, 1, 100_000_000);
+        c.within_usize("sph.rings", sph.rings, 1, sph.particles.max(1));
+        c.positive("sph.h", sph.h);
+        c.within("sph.h_factor", sph.h_factor, 0.5, true, 5.0, "in [0.5, 5]");
+        c.within("sph.courant", sph.courant, 0.0, false, 1.0, "in (0, 1]");
+        c.within(
+            "sph.force_factor",
+            sph.force_factor,
+            0.0,
+            false,
+            1.0,
+            "in (0, 1]",
+        );
+        c.require(
+            matches!(self.gravity, Gravity::PointMass { .. }),
+            "gravity.kind",
+            "\"none\"",
+            "\"point-mass\" for the SPH solver (its disks orbit a star)",
+        );
+        c.require(
+            matches!(
+                self.disk,
+                Disk::GaussianRing { .. } | Disk::PowerLaw { .. } | Disk::Empty {}
+            ),
+            "disk.profile",
+            &profile_name(&self.disk),
+            "\"gaussian-ring\" or \"power-law\" for the SPH solver",
+        );
+        c.require(
+            self.eos.kind == EosKind::Isothermal,
+            "eos.kind",
+            &format!("{:?}", self.eos.kind),
+            "\"isothermal\" for the SPH solver",
+        );
+        c.require(
+            matches!(
+                self.viscosity,
+                Viscosity::SphLinear { .. } | Viscosity::Monaghan { .. } | Viscosity::None {}
+            ),
+            "viscosity.kind",
+            &viscosity_name(&self.viscosity),
+            "\"sph-linear\", \"monaghan\" or \"none\" for the SPH solver",
+        );
+    }
+
+    fn check_grid(&self, grid: &GridConfig, c: &mut Checker) {
+        c.within("grid.courant", grid.courant, 0.0, false, 1.0, "in (0, 1]");
+        c.positive("grid.density_floor", grid.density_floor);
+        c.positive("grid.pressure_floor", grid.pressure_floor);
+        let polar = matches!(grid.mesh, MeshConfig::Polar { .. });
+        match grid.mesh {
+            MeshConfig::Polar {
+                n_r,
+                n_phi,
+                r_in,
+                r_out,
+                inner,
+                outer,
+                ..
+            } => {
+                c.within_usize("grid.mesh.n_r", n_r, 1, 1_000_000);
+                c.within_usize("grid.mesh.n_phi", n_phi, 1, 1_000_000);
+                c.positive("grid.mesh.r_in", r_in);
+                c.require(
+                    r_out.is_finite() && r_out > r_in,
+                    "grid.mesh.r_out",
+                    &r_out.to_string(),
+                    &format!("a number > grid.mesh.r_in = {r_in}"),
+                );
+                for (key, b) in [("grid.mesh.inner", inner), ("grid.mesh.outer", outer)] {
+                    c.require(
+                        b != Boundary::Periodic,
+                        key,
+                        "\"periodic\"",
+                        "\"reflecting\", \"outflow\", \"fixed\" or \"zero-torque\" (phi is always periodic)",
+                    );
+                }
+            }
+            MeshConfig::Cartesian {
+                n_x,
+                n_y,
+                x_min,
+                x_max,
+                y_min,
+                y_max,
+                x_lower,
+                x_upper,
+                y_lower,
+                y_upper,
+            } => {
+                c.within_usize("grid.mesh.n_x", n_x, 1, 100_000_000);
+                c.within_usize("grid.mesh.n_y", n_y, 1, 1_000_000);
+                c.finite("grid.mesh.x_min", x_min);
+                c.finite("grid.mesh.y_min", y_min);
+                c.require(
+                    x_max.is_finite() && x_max > x_min,
+                    "grid.mesh.x_max",
+                    &x_max.to_string(),
+                    &format!("a number > grid.mesh.x_min = {x_min}"),
+                );
+                c.require(
+                    y_max.is_finite() && y_max > y_min,
+                    "grid.mesh.y_max",
+                    &y_max.to_string(),
+                    &format!("a number > grid.mesh.y_min = {y_min}"),
+                );
+                for (lo_key, lo, hi_key, hi) in [
+                    ("grid.mesh.x_lower", x_lower, "grid.mesh.x_upper", x_upper),
+                    ("grid.mesh.y_lower", y_lower, "grid.mesh.y_upper", y_upper),
+                ] {
+                    c.require(
+                        (lo == Boundary::Periodic) == (hi == Boundary::Periodic),
+                        hi_key,
+                        &format!("{hi:?}"),
+                        &format!("\"periodic\" on both edges or neither ({lo_key} = {lo:?})"),
+                    );
+                    for (key, b) in [(lo_key, lo), (hi_key, hi)] {
+                        c.require(
+                            b != Boundary::ZeroTorque,
+                            key,
+                            "\"zero-torque\"",
+                            "\"periodic\", \"reflecting\", \"outflow\" or \"fixed\" (zero-torque is a polar disk edge)",
+                        );
+                    }
+                }
+            }
+        }
+        let disk_profile = matches!(self.disk, Disk::GaussianRing { .. } | Disk::PowerLaw { .. });
+        c.require(
+            polar || !disk_profile,
+            "disk.profile",
+            &profile_name(&self.disk),
+            "\"uniform\" or \"shock-tube\" on a Cartesian mesh (disks need grid.mesh.kind = \"polar\")",
+        );
+        c.require(
+            !polar || !matches!(self.disk, Disk::ShockTube { .. }),
+            "disk.profile",
+            "\"shock-tube\"",
+            "a Cartesian mesh for a shock tube (grid.mesh.kind = \"cartesian\")",
+        );
+        c.require(
+            polar || matches!(self.gravity, Gravity::None {}),
+            "gravity.kind",
+            &format!("{:?}", self.gravity),
+            "\"none\" on a Cartesian mesh (the point mass sits at the centre of a polar mesh)",
+        );
+        c.require(
+            polar || self.eos.kind != EosKind::LocallyIsothermal,
+            "eos.kind",
+            "\"locally-isothermal\"",
+            "\"isothermal\" or \"adiabatic\" on a Cartesian mesh (c(r) is a function of radius)",
+        );
+        c.require(
+            self.eos.pressure,
+            "eos.pressure",
+            "false",
+            "true for the grid solver (a Godunov scheme needs a pressure; a cold disk takes a small sound_speed)",
+        );
+        c.require(
+            !disk_profile || matches!(self.gravity, Gravity::PointMass { .. }),
+            "gravity.kind",
+            "\"none\"",
+            "\"point-mass\" for a disk profile (a disk needs something to orbit)",
+        );
+        match self.viscosity {
+            Viscosity::SphLinear { .. } | Viscosity::Monaghan { .. } => c.require(
+                false,
+                "viscosity.kind",
+                &viscosity_name(&self.viscosity),
+                "\"constant\", \"power-law\", \"alpha\" or \"none\" for the grid solver (the SPH forms need [sph])",
+            ),
+            Viscosity::Constant { .. } | Viscosity::PowerLaw { .. } | Viscosity::Alpha { .. } => {
+                c.require(
+                    polar,
+                    "viscosity.kind",
+                    &viscosity_name(&self.viscosity),
+                    "\"none\" on a Cartesian mesh (explicit viscosity is built for polar meshes)",
+                )
+            }
+            Viscosity::None {} => {}
+        }
+    }
+}
+
+fn profile_name(disk: &Disk) -> String {
+    match disk {
+        Disk::GaussianRing { .. } => "\"gaussian-ring\"",
+        Disk::PowerLaw { .. } => "\"power-law\"",
+        Disk::Empty {} => "\"empty\"",
+        Disk::Uniform { .. } => "\"uniform\"",
+        Disk::ShockTube { .. } => "\"shock-tube\"",
+    }
+    .to_string()
+}
+
+fn viscosity_name(v: &Viscosity) -> String {
+    match v {
+        Viscosity::SphLinear { .. } => "\"sph-linear\"",
+        Viscosity::Monaghan { .. } => "\"monaghan\"",
+        Viscosity::Constant { .. } => "\"constant\"",
+        Viscosity::PowerLaw { .. } => "\"power-law\"",
+        Viscosity::Alpha { .. } => "\"alpha\"",
+        Viscosity::None {} => "\"none\"",
+    }
+    .to_string()
 }
 
 fn toml_error(file: &str, message: &str) -> SceneError {
@@ -236,6 +511,10 @@ impl Checker {
             &v.to_string(),
             "a number > 0",
         );
+    }
+
+    fn finite(&mut self, key: &str, v: f64) {
+        self.require(v.is_finite(), key, &v.to_string(), "a finite number");
     }
 
     fn within(&mut self, key: &str, v: f64, lo: f64, lo_closed: bool, hi: f64, range: &str) {
@@ -353,13 +632,10 @@ snapshots = 8
         assert!(e.contains("binary potential is not available"), "{e}");
         let text = RING.replace(
             "sound_speed = 0.2",
-            "sound_speed = 0.2\nkind = \"adiabatic\"",
+            "sound_speed = 0.2\nkind = \"adiabatic\"\ngamma = 1.4",
         );
         let e = Scene::parse(&text, "t.toml", &[]).unwrap_err().to_string();
-        assert!(
-            e.contains("adiabatic equation of state is not available"),
-            "{e}"
-        );
+        assert!(e.contains("\"isothermal\" for the SPH solver"), "{e}");
     }
 
     #[test]

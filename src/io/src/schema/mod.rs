@@ -2,9 +2,11 @@
 //!
 //! Shared conventions live here; each file kind has its own module.
 
+mod grid_snapshot;
 mod series;
 mod snapshot;
 
+pub use grid_snapshot::{GridCoordinates, GridSnapshot};
 pub use series::Series;
 pub use snapshot::{ParticleSnapshot, snapshot_file_name};
 

@@ -1,0 +1,113 @@
+//! Initial states from a scene: the primitive variables in every cell, ghosts included (a
+//! `fixed` boundary keeps the ghosts' initial values, so they are the analytic state at the
+//! ghost centres).
+
+use roche_scene::{Disk, Drift, EosKind, Scene, viscous_drift};
+
+use crate::error::SetupError;
+use crate::mesh::{Geometry, Mesh};
+use crate::state::Primitive;
+
+/// The initial primitive state of every cell.
+///
+/// A disk orbits with pressure support,
+/// `v_φ² = G M / r + (r/Σ) dP/dr = G M / r + c² (d ln Σ/d ln r + d ln c²/d ln r)` for an
+/// isothermal or locally isothermal gas (REFERENCES 6.3.2) and
+/// `G M / r + (c²/γ) d ln Σ/d ln r` for an adiabatic gas with `P = Σ c² / γ`; it gets the
+/// viscous drift of its profile if the scene asks. Outside the profile's support the
+/// density is the floor.
+pub fn initial_primitives(
+    scene: &Scene,
+    mesh: &Mesh,
+    point_mass: Option<f64>,
+    density_floor: f64,
+) -> Result<Vec<Primitive>, SetupError> {
+    let gamma = scene.eos.gamma;
+    let pressure_of = |density: f64, r: f64| {
+        let c = scene.eos.sound_speed_at(r);
+        match gamma {
+            Some(g) => density * c * c / g,
+            None => density * c * c,
+        }
+    };
+    let mut w = vec![Primitive::default(); mesh.len()];
+    for i1 in 0..mesh.rows() {
+        for i2 in 0..mesh.stride() {
+            let cell = &mut w[mesh.index(i1, i2)];
+            match scene.disk {
+                Disk::GaussianRing { .. } | Disk::PowerLaw { .. } => {
+                    let r = mesh.centre1[i1];
+                    let (sigma, dlnsigma) = scene.disk.surface_density(r);
+                    let density = sigma.max(density_floor);
+                    let c2 = scene.eos.sound_speed_at(r).powi(2);
+                    let support = match scene.eos.kind {
+                        EosKind::Isothermal => c2 * dlnsigma,
+                        EosKind::LocallyIsothermal => {
+                            c2 * (dlnsigma + 2.0 * scene.eos.sound_speed_index())
+                        }
+                        EosKind::Adiabatic => c2 / gamma.unwrap_or(1.0) * dlnsigma,
+                    };
+                    let v2 = point_mass.unwrap_or(0.0) / r + support;
+                    if v2.is_nan() || v2 <= 0.0 {
+                        return Err(SetupError {
+                            message: format!(
+                                "at r = {r:.5} the pressure gradient exceeds gravity \
+                                 (v_phi^2 = {v2:.3e}): lower eos.sound_speed or widen the disk"
+                            ),
+                        });
+                    }
+                    let velocity1 = match (scene.drift(), scene.nominal_viscosity()) {
+                        (Drift::Viscous, Some(nu)) if sigma > 0.0 => viscous_drift(nu, r, dlnsigma),
+                        _ => 0.0,
+                    };
+                    *cell = Primitive {
+                        density,
+                        velocity1,
+                        velocity2: v2.sqrt(),
+                        pressure: pressure_of(density, r),
+                    };
+                }
+                Disk::Uniform {
+                    density,
+                    velocity_x,
+                    velocity_y,
+                } => {
+                    let (velocity1, velocity2, r) = match mesh.geometry {
+                        Geometry::Cartesian => (velocity_x, velocity_y, 1.0),
+                        Geometry::Polar => {
+                            let (s, c) = mesh.centre2(i2).sin_cos();
+                            (
+                                velocity_x * c + velocity_y * s,
+                                -velocity_x * s + velocity_y * c,
+                                mesh.centre1[i1],
+                            )
+                        }
+                    };
+                    *cell = Primitive {
+                        density,
+                        velocity1,
+                        velocity2,
+                        pressure: pressure_of(density, r),
+                    };
+                }
+                Disk::ShockTube { left, right, x0 } => {
+                    let s = if mesh.centre1[i1] < x0 { left } else { right };
+                    *cell = Primitive {
+                        density: s[0],
+                        velocity1: s[1],
+                        velocity2: 0.0,
+                        pressure: s[2],
+                    };
+                }
+                Disk::Empty {} => {
+                    return Err(SetupError {
+                        message: "disk.profile = \"empty\" needs mass injection, which is not \
+                                  available in this version"
+                            .into(),
+                    });
+                }
+            }
+        }
+    }
+    Ok(w)
+}

@@ -1,0 +1,112 @@
+//! The finite-volume update of one stage: flux differences, the geometric source of the
+//! polar mesh, gravity, and the Runge–Kutta combination with the state at the start of the
+//! step.
+//!
+//! Radial momentum on a polar mesh (Kley 1998; Stone & Norman 1992 for the form):
+//!
+//! `d(Σ v_r)/dt = −[A₊(F₊ − P) − A₋(F₋ − P)]/V − ΔA_φ G/V + (A₊ − A₋)/V (Σ v_φ² − τ_φφ) − Σ ∂Φ/∂r`
+//!
+//! where `F` is the radial momentum flux (pressure included) and `P` the cell's own
+//! pressure. Subtracting `P` inside the difference is the same equation (since
+//! `(A₊ − A₋)/V = 1/r_c`) written so that a uniform gas at rest gives exactly zero: the
+//! scheme is well balanced. The angular momentum `Σ r v_φ` has no source in an axisymmetric
+//! potential, so it changes only by boundary fluxes.
+
+use rayon::prelude::*;
+
+use crate::mesh::Mesh;
+use crate::state::{Conserved, Primitive};
+
+/// The source terms of one stage.
+#[derive(Debug, Clone, Copy)]
+pub struct Sources<'a> {
+    /// `G M` of a central point mass, if there is one (polar meshes).
+    pub point_mass: Option<f64>,
+    /// `τ_φφ` at the cell centres when the gas is viscous.
+    pub tau_phiphi: Option<&'a [f64]>,
+    /// γ of an adiabatic gas (for the energy of a floored cell).
+    pub gamma: Option<f64>,
+}
+
+/// One Runge–Kutta stage: `U ← a U₀ + (1 − a)(U + dt L(U))`. Returns how many cells the
+/// density floor raised. A floored cell keeps the velocity and temperature it had at the start
+/// of the stage.
+#[allow(clippy::too_many_arguments)]
+pub fn stage(
+    mesh: &Mesh,
+    u: &mut [Conserved],
+    u0: &[Conserved],
+    w: &[Primitive],
+    flux1: &[Conserved],
+    flux2: &[Conserved],
+    sources: Sources<'_>,
+    dt: f64,
+    a: f64,
+    density_floor: f64,
+) -> u64 {
+    let (g1, g2, n1, n2, stride) = (mesh.g1, mesh.g2, mesh.n1, mesh.n2, mesh.stride());
+    let b = 1.0 - a;
+    u.par_chunks_mut(stride)
+        .zip(u0.par_chunks(stride))
+        .enumerate()
+        .filter(|(i, _)| (g1..g1 + n1).contains(i))
+        .map(|(i, (row, row0))| {
+            let ii = i - g1;
+            let inv_v = 1.0 / mesh.volume[i];
+            let (a_lo, a_hi, a2) = (mesh.area1[i], mesh.area1[i + 1], mesh.area2[i]);
+            let geometric = (a_hi - a_lo) * inv_v;
+            let lower = &flux1[ii * n2..(ii + 1) * n2];
+            let upper = &flux1[(ii + 1) * n2..(ii + 2) * n2];
+            let side = &flux2[ii * (n2 + 1)..(ii + 1) * (n2 + 1)];
+            let gravity = sources
+                .point_mass
+                .map_or(0.0, |gm| gm / (mesh.centre1[i] * mesh.centre1[i]));
+            let wrow = &w[i * stride..(i + 1) * stride];
+            let mut floors = 0;
+            for k in 0..n2 {
+                let j = g2 + k;
+                let (fl, fu) = (&lower[k], &upper[k]);
+                let (gl, gu) = if g2 > 0 {
+                    (side[k], side[k + 1])
+                } else {
+                    (Conserved::default(), Conserved::default())
+                };
+                let p = &wrow[j];
+                let tau = sources.tau_phiphi.map_or(0.0, |t| t[i * stride + j]);
+                let d_density = -(a_hi * fu.density - a_lo * fl.density) * inv_v
+                    - a2 * (gu.density - gl.density) * inv_v;
+                let d_momentum1 = -(a_hi * (fu.momentum1 - p.pressure)
+                    - a_lo * (fl.momentum1 - p.pressure))
+                    * inv_v
+                    - a2 * (gu.momentum1 - gl.momentum1) * inv_v
+                    + geometric * (p.density * p.velocity2 * p.velocity2 - tau)
+                    - p.density * gravity;
+                let d_momentum2 = -(a_hi * fu.momentum2 - a_lo * fl.momentum2) * inv_v
+                    - a2 * (gu.momentum2 - gl.momentum2) * inv_v;
+                let d_energy = -(a_hi * fu.energy - a_lo * fl.energy) * inv_v
+                    - a2 * (gu.energy - gl.energy) * inv_v
+                    - p.density * p.velocity1 * gravity;
+                let (c, c0) = (&mut row[j], &row0[j]);
+                c.density = a * c0.density + b * (c.density + dt * d_density);
+                c.momentum1 = a * c0.momentum1 + b * (c.momentum1 + dt * d_momentum1);
+                c.momentum2 = a * c0.momentum2 + b * (c.momentum2 + dt * d_momentum2);
+                c.energy = a * c0.energy + b * (c.energy + dt * d_energy);
+                if c.density < density_floor {
+                    // A floor cell that dipped below the floor by round-off is not a hit.
+                    let hit = c.density < density_floor * (1.0 - 1e-9);
+                    let h = mesh.metric2[i];
+                    *c = crate::state::Primitive {
+                        density: density_floor,
+                        pressure: p.pressure * density_floor / p.density,
+                        ..*p
+                    }
+                    .to_conserved(h, sources.gamma);
+                    if hit {
+                        floors += 1;
+                    }
+                }
+            }
+            floors
+        })
+        .sum()
+}

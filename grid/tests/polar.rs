@@ -1,0 +1,163 @@
+//! The polar mesh as a whole: a uniform gas at rest stays at rest (well balanced), a disk
+//! between walls conserves mass and angular momentum to round-off, and results do not
+//! depend on the thread count.
+
+use roche_grid::Simulation;
+use roche_scene::Scene;
+
+/// A polar scene with `disk`, `eos` and `viscosity` tables spliced in.
+fn scene(
+    gravity: &str,
+    disk: &str,
+    eos: &str,
+    viscosity: &str,
+    riemann: &str,
+    mesh: &str,
+) -> Scene {
+    let text = format!(
+        r#"
+name = "t"
+[gravity]
+{gravity}
+[disk]
+{disk}
+[eos]
+{eos}
+[viscosity]
+{viscosity}
+[grid]
+riemann = "{riemann}"
+[grid.mesh]
+kind = "polar"
+{mesh}
+r_in = 0.4
+r_out = 2.5
+[run]
+t_end = 1.0
+snapshots = 1
+"#
+    );
+    Scene::parse(&text, "t.toml", &[]).expect("test scene")
+}
+
+const AT_REST: &str = "profile = \"uniform\"\ndensity = 1.3";
+const ADIABATIC: &str = "kind = \"adiabatic\"\ngamma = 1.4\nsound_speed = 1.0";
+const ISOTHERMAL: &str = "kind = \"isothermal\"\nsound_speed = 0.05";
+const DISK: &str = "profile = \"power-law\"\nsigma0 = 1.0\nr_in = 0.3\nr_out = 3.0\nindex = 1.0";
+const WALLS: &str = "inner = \"reflecting\"\nouter = \"reflecting\"";
+
+/// REFERENCES 6.3.1: the geometric source `P/r` balances the pressure-flux difference, so
+/// 1000 steps leave a uniform gas at rest unchanged to 1e-13 (the issue's bound), for every
+/// solver and both closures, on uniform and logarithmic meshes.
+#[test]
+fn uniform_gas_at_rest_stays_at_rest() {
+    for riemann in ["osher", "hllc", "exact"] {
+        for (eos, spacing) in [
+            (ADIABATIC, "uniform"),
+            ("kind = \"isothermal\"\nsound_speed = 0.7", "log"),
+        ] {
+            let mesh = format!("n_r = 24\nn_phi = 32\nspacing = \"{spacing}\"\n{WALLS}");
+            let s = scene(
+                "kind = \"none\"",
+                AT_REST,
+                eos,
+                "kind = \"none\"",
+                riemann,
+                &mesh,
+            );
+            let mut sim = Simulation::new(&s).unwrap();
+            let before = sim.fields();
+            for _ in 0..1000 {
+                sim.step(sim.dt_next()).unwrap();
+            }
+            let after = sim.fields();
+            let worst = (0..before.density.len())
+                .map(|k| {
+                    (after.density[k] / before.density[k] - 1.0)
+                        .abs()
+                        .max((after.pressure[k] / before.pressure[k] - 1.0).abs())
+                        .max(after.velocity1[k].abs())
+                        .max(after.velocity2[k].abs())
+                })
+                .fold(0.0, f64::max);
+            assert!(worst <= 1e-13, "{riemann}, {spacing}: deviation {worst:e}");
+        }
+    }
+}
+
+/// Mass and angular momentum are in flux form, walls pass no mass and no torque, and a
+/// central potential exerts none: both are conserved to round-off (bound 1e-12, the issue's)
+/// over 10 orbits at the inner edge, inviscid and viscous, isothermal and adiabatic.
+#[test]
+fn disk_between_walls_conserves_mass_and_angular_momentum() {
+    let cases = [
+        (ISOTHERMAL, "kind = \"none\""),
+        (ISOTHERMAL, "kind = \"constant\"\nnu = 1e-4"),
+        (
+            "kind = \"adiabatic\"\ngamma = 1.4\nsound_speed = 0.05",
+            "kind = \"alpha\"\nalpha = 0.01",
+        ),
+    ];
+    for (eos, viscosity) in cases {
+        let mesh = format!("n_r = 32\nn_phi = 48\nspacing = \"log\"\n{WALLS}");
+        let s = scene(
+            "kind = \"point-mass\"",
+            DISK,
+            eos,
+            viscosity,
+            "osher",
+            &mesh,
+        );
+        let mut sim = Simulation::new(&s).unwrap();
+        let t0 = sim.totals();
+        let ten_orbits = 10.0 * std::f64::consts::TAU * 0.4f64.powf(1.5);
+        sim.run_until(ten_orbits).unwrap();
+        let t1 = sim.totals();
+        let dm = (t1.mass / t0.mass - 1.0).abs();
+        let dl = (t1.momentum2 / t0.momentum2 - 1.0).abs();
+        assert!(
+            dm <= 1e-12 && dl <= 1e-12,
+            "{viscosity}: mass {dm:e}, L {dl:e}"
+        );
+        // The walls did change the disk: this is not a trivially static state.
+        let moved = sim
+            .fields()
+            .velocity1
+            .iter()
+            .fold(0.0f64, |m, v| m.max(v.abs()));
+        assert!(moved > 1e-4, "{viscosity}: max |v_r| = {moved:e}");
+    }
+}
+
+/// Every pass writes each value from a fixed expression and reductions are maxima or
+/// ordered sums: 1 and 2 threads give bit-identical states.
+#[test]
+fn results_do_not_depend_on_the_thread_count() {
+    let mesh =
+        "n_r = 40\nn_phi = 64\nspacing = \"log\"\ninner = \"zero-torque\"\nouter = \"outflow\"";
+    let s = scene(
+        "kind = \"point-mass\"",
+        "profile = \"gaussian-ring\"\nsigma0 = 1.0\nr0 = 1.2\nwidth = 0.2\ndrift = \"viscous\"",
+        "kind = \"adiabatic\"\ngamma = 1.4\nsound_speed = 0.1",
+        "kind = \"constant\"\nnu = 1e-3",
+        "osher",
+        mesh,
+    );
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            let mut sim = Simulation::new(&s).unwrap();
+            for _ in 0..200 {
+                sim.step(sim.dt_next()).unwrap();
+            }
+            (sim.fields(), sim.time())
+        })
+    };
+    let (one, t1) = run(1);
+    let (two, t2) = run(2);
+    assert_eq!(t1.to_bits(), t2.to_bits());
+    assert!(one == two, "fields differ between 1 and 2 threads");
+}

@@ -1,0 +1,876 @@
+//! PNG plots for the grid (finite-volume) solver: a Σ map of a polar mesh, 1-D profile
+//! panels against an exact solution, radial profiles of the ring-spreading test and a
+//! convergence plot. Drawn like `plots.rs` (plotters with the bundled DejaVu Sans font,
+//! every file written atomically); the helpers are private copies so that the two
+//! modules stay independent.
+//!
+//! Quantities are in code units, and the labels say so; labels passed in (panel labels,
+//! the y label) should therefore be given without units.
+
+use std::f64::consts::TAU;
+use std::ops::Range;
+use std::path::Path;
+use std::sync::Once;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::{FontStyle, register_font};
+use roche_io::IoError;
+
+static FONT: Once = Once::new();
+
+fn ensure_font() {
+    FONT.call_once(|| {
+        // The font is compiled in; a failure here would be a corrupt build, and plotters
+        // then draws without text rather than failing.
+        let _ = register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            include_bytes!("../assets/DejaVuSans.ttf"),
+        );
+    });
+}
+
+type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
+
+/// Draws into a PNG at `path` (atomically); `draw` gets the root drawing area.
+fn png(
+    path: &Path,
+    size: (u32, u32),
+    draw: impl FnOnce(&Area<'_>) -> Result<(), String>,
+) -> Result<(), IoError> {
+    ensure_font();
+    roche_io::write_atomic(path, |tmp| {
+        let root = BitMapBackend::new(tmp, size).into_drawing_area();
+        root.fill(&WHITE)
+            .map_err(|e| IoError::new(tmp, e.to_string()))?;
+        draw(&root).map_err(|e| IoError::new(tmp, format!("cannot draw the plot: {e}")))?;
+        root.present()
+            .map_err(|e| IoError::new(tmp, format!("cannot write the PNG: {e}")))
+    })
+}
+
+/// The house ramp for curves: dark blue (first) to orange-red (last) of `n`.
+fn colour(i: usize, n: usize) -> RGBColor {
+    let t = if n > 1 {
+        i as f64 / (n - 1) as f64
+    } else {
+        0.0
+    };
+    let lerp = |a: f64, b: f64| (a + (b - a) * t).round() as u8;
+    RGBColor(lerp(20.0, 230.0), lerp(60.0, 80.0), lerp(160.0, 30.0))
+}
+
+/// Matplotlib's viridis sampled at t = 0, 0.1, …, 1.
+const VIRIDIS: [(u8, u8, u8); 11] = [
+    (0x44, 0x01, 0x54),
+    (0x48, 0x24, 0x75),
+    (0x41, 0x44, 0x87),
+    (0x35, 0x5f, 0x8d),
+    (0x2a, 0x78, 0x8e),
+    (0x21, 0x91, 0x8c),
+    (0x22, 0xa8, 0x84),
+    (0x44, 0xbf, 0x70),
+    (0x7a, 0xd1, 0x51),
+    (0xbd, 0xdf, 0x26),
+    (0xfd, 0xe7, 0x25),
+];
+
+/// Cells whose Σ is NaN.
+const MISSING: RGBColor = RGBColor(190, 190, 190);
+
+/// The perceptual colour map at `t` in [0, 1] (clamped), linear between control points.
+fn viridis(t: f64) -> RGBColor {
+    let t = if t.is_nan() { 0.0 } else { t.clamp(0.0, 1.0) };
+    let s = t * (VIRIDIS.len() - 1) as f64;
+    let i = (s.floor() as usize).min(VIRIDIS.len() - 2);
+    let f = s - i as f64;
+    let (a, b) = (VIRIDIS[i], VIRIDIS[i + 1]);
+    let lerp = |a: u8, b: u8| (f64::from(a) + (f64::from(b) - f64::from(a)) * f).round() as u8;
+    RGBColor(lerp(a.0, b.0), lerp(a.1, b.1), lerp(a.2, b.2))
+}
+
+/// A tick label: short decimal without trailing zeros, exponent form for very large or
+/// small magnitudes; values below `span`·1e-9 (rounding noise around zero) print as 0.
+fn tick(v: f64, span: f64) -> String {
+    if v.abs() <= span.abs() * 1e-9 {
+        return "0".to_string();
+    }
+    let a = v.abs();
+    if !(1e-3..1e5).contains(&a) {
+        let s = format!("{v:.2e}");
+        // 1.50e-4 -> 1.5e-4, 1.00e6 -> 1e6
+        match s.split_once('e') {
+            Some((m, e)) if m.contains('.') => {
+                format!("{}e{e}", m.trim_end_matches('0').trim_end_matches('.'))
+            }
+            _ => s,
+        }
+    } else {
+        let s = format!("{v:.6}");
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    }
+}
+
+/// The range of the finite `values` with margins of `frac` of the span on each side;
+/// constant data is padded by max(1e-12, 5% of |value|). `None` when no value is finite.
+fn padded_range(values: impl IntoIterator<Item = f64>, frac: f64) -> Option<(f64, f64)> {
+    let (lo, hi) = values
+        .into_iter()
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
+    if lo > hi {
+        return None;
+    }
+    let span = hi - lo;
+    let pad = if span > 1e-12 * lo.abs().max(hi.abs()) {
+        frac * span
+    } else {
+        1e-12f64.max(0.05 * lo.abs().max(hi.abs()))
+    };
+    Some((lo - pad, hi + pad))
+}
+
+/// The corner of the plot (x range `xr`, y range `yr`) with the fewest data points, for
+/// the legend box.
+fn legend_corner(
+    points: impl IntoIterator<Item = (f64, f64)>,
+    xr: (f64, f64),
+    yr: (f64, f64),
+) -> SeriesLabelPosition {
+    // Upper right, upper left, lower right, lower left.
+    let mut counts = [0usize; 4];
+    for (x, y) in points {
+        let tx = (x - xr.0) / (xr.1 - xr.0);
+        let ty = (y - yr.0) / (yr.1 - yr.0);
+        let (right, left) = (tx > 0.55, tx < 0.45);
+        let (upper, lower) = (ty > 0.65, ty < 0.35);
+        counts[0] += usize::from(upper && right);
+        counts[1] += usize::from(upper && left);
+        counts[2] += usize::from(lower && right);
+        counts[3] += usize::from(lower && left);
+    }
+    let best = (0..4).min_by_key(|&i| counts[i]).unwrap_or(0);
+    match best {
+        0 => SeriesLabelPosition::UpperRight,
+        1 => SeriesLabelPosition::UpperLeft,
+        2 => SeriesLabelPosition::LowerRight,
+        _ => SeriesLabelPosition::LowerLeft,
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Polar Σ map
+// ---------------------------------------------------------------------------------------
+
+const MAP_SIZE: (u32, u32) = (900, 800);
+const MAP_MARGIN: u32 = 15;
+const MAP_X_LABELS: u32 = 50;
+const MAP_Y_LABELS: u32 = 75;
+/// Width of the colour-bar column to the right of the map.
+const BAR_COLUMN: u32 = 150;
+
+/// Checks a polar mesh and its Σ: n_r + 1 increasing finite faces from r ≥ 0, n_phi ≥ 1
+/// and n_r·n_phi values.
+fn check_polar(r_faces: &[f64], n_phi: usize, density: &[f64]) -> Result<(), String> {
+    if r_faces.len() < 2 {
+        return Err(format!(
+            "a polar map needs at least 2 radial faces (one cell), got {}",
+            r_faces.len()
+        ));
+    }
+    if r_faces.iter().any(|r| !r.is_finite()) || r_faces[0] < 0.0 {
+        return Err("the radial faces must be finite and start at r >= 0".to_string());
+    }
+    if let Some(w) = r_faces.windows(2).position(|w| w[1] <= w[0]) {
+        return Err(format!(
+            "the radial faces must increase: face {} ({}) is not above face {w} ({})",
+            w + 1,
+            r_faces[w + 1],
+            r_faces[w]
+        ));
+    }
+    if n_phi == 0 {
+        return Err("a polar map needs at least one cell in phi".to_string());
+    }
+    let n_r = r_faces.len() - 1;
+    match n_r.checked_mul(n_phi) {
+        Some(n) if n == density.len() => Ok(()),
+        _ => Err(format!(
+            "the density has {} values but the mesh has {n_r} x {n_phi} cells",
+            density.len()
+        )),
+    }
+}
+
+/// The index (i·n_phi + k) of the cell holding the point (x, y), or `None` outside
+/// r_faces[0]..=r_faces[n_r]. φ = atan2(y, x) in [0, 2π), counter-clockwise from +x.
+fn cell_at(x: f64, y: f64, r_faces: &[f64], n_phi: usize) -> Option<usize> {
+    let n_r = r_faces.len() - 1;
+    let r = x.hypot(y);
+    if !(r >= r_faces[0] && r <= r_faces[n_r]) {
+        return None;
+    }
+    let i = r_faces
+        .partition_point(|&f| f <= r)
+        .saturating_sub(1)
+        .min(n_r - 1);
+    let mut phi = y.atan2(x);
+    if phi < 0.0 {
+        phi += TAU;
+    }
+    let k = ((phi / TAU * n_phi as f64) as usize).min(n_phi - 1);
+    Some(i * n_phi + k)
+}
+
+/// The colour scale of the map: log10 Σ at the 0.5th and 99.5th percentile of the
+/// positive finite values (padded by ±0.5 dex when those agree; −1..0 when there are
+/// none).
+fn log_scale_range(density: &[f64]) -> (f64, f64) {
+    let mut logs: Vec<f64> = density
+        .iter()
+        .filter(|v| v.is_finite() && **v > 0.0)
+        .map(|v| v.log10())
+        .collect();
+    if logs.is_empty() {
+        return (-1.0, 0.0);
+    }
+    logs.sort_unstable_by(f64::total_cmp);
+    let pick = |q: f64| {
+        let pos = q * (logs.len() - 1) as f64;
+        let i = pos.floor() as usize;
+        let j = (i + 1).min(logs.len() - 1);
+        logs[i] + (logs[j] - logs[i]) * (pos - i as f64)
+    };
+    let (lo, hi) = (pick(0.005), pick(0.995));
+    if hi - lo > 1e-9 * lo.abs().max(1.0) {
+        (lo, hi)
+    } else {
+        (lo - 0.5, hi + 0.5)
+    }
+}
+
+/// The colour of one cell's Σ on the scale `lo..hi` of log10 Σ.
+fn density_colour(sigma: f64, (lo, hi): (f64, f64)) -> RGBColor {
+    if sigma.is_nan() {
+        MISSING
+    } else if sigma <= 0.0 {
+        viridis(0.0)
+    } else {
+        viridis((sigma.log10() - lo) / (hi - lo))
+    }
+}
+
+/// Draws the map and its colour bar on `root`; returns the pixel ranges of the map's
+/// plotting area (for the tests).
+fn draw_polar_map(
+    root: &Area<'_>,
+    title: &str,
+    r_faces: &[f64],
+    n_phi: usize,
+    density: &[f64],
+) -> Result<(Range<i32>, Range<i32>), String> {
+    let r_out = r_faces[r_faces.len() - 1];
+    let scale = log_scale_range(density);
+    let colours: Vec<RGBColor> = density.iter().map(|&s| density_colour(s, scale)).collect();
+
+    let body = root
+        .titled(title, ("sans-serif", 22))
+        .map_err(|e| e.to_string())?;
+    let (w, h) = body.dim_in_pixel();
+    // A square plotting area: the largest that fits both ways.
+    let side = h
+        .saturating_sub(2 * MAP_MARGIN + MAP_X_LABELS)
+        .min(w.saturating_sub(BAR_COLUMN + 2 * MAP_MARGIN + MAP_Y_LABELS))
+        .max(10);
+    let extra = h.saturating_sub(side + 2 * MAP_MARGIN + MAP_X_LABELS);
+    let (top, bottom) = (MAP_MARGIN + extra / 2, MAP_MARGIN + extra - extra / 2);
+    let (map_area, bar_area) = body.split_horizontally(side + 2 * MAP_MARGIN + MAP_Y_LABELS);
+
+    let mut chart = ChartBuilder::on(&map_area)
+        .margin_top(top)
+        .margin_bottom(bottom)
+        .margin_left(MAP_MARGIN)
+        .margin_right(MAP_MARGIN)
+        .x_label_area_size(MAP_X_LABELS)
+        .y_label_area_size(MAP_Y_LABELS)
+        .build_cartesian_2d(-r_out..r_out, -r_out..r_out)
+        .map_err(|e| e.to_string())?;
+    let span = 2.0 * r_out;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc("x (code units)")
+        .y_desc("y (code units)")
+        .x_label_formatter(&|v| tick(*v, span))
+        .y_label_formatter(&|v| tick(*v, span))
+        .label_style(("sans-serif", 16))
+        .axis_desc_style(("sans-serif", 18))
+        .draw()
+        .map_err(|e| e.to_string())?;
+
+    // Rasterise: each pixel of the plotting area takes the colour of the cell under it.
+    // Plotters maps the axis range onto pixels 0..=n-1, so pixel i samples that value.
+    let plot = chart.plotting_area().strip_coord_spec();
+    let (pw, ph) = plot.dim_in_pixel();
+    let step_x = span / f64::from(pw.saturating_sub(1).max(1));
+    let step_y = span / f64::from(ph.saturating_sub(1).max(1));
+    for j in 0..ph {
+        let y = r_out - f64::from(j) * step_y;
+        for i in 0..pw {
+            let x = -r_out + f64::from(i) * step_x;
+            if let Some(c) = cell_at(x, y, r_faces, n_phi) {
+                plot.draw_pixel((i as i32, j as i32), &colours[c])
+                    .map_err(|e| e.to_string())?;
+            }
+        }
+    }
+    let pixels = chart.plotting_area().get_pixel_range();
+
+    // The colour bar, as tall as the map.
+    let (lo, hi) = scale;
+    let mut bar = ChartBuilder::on(&bar_area)
+        .margin_top(top)
+        .margin_bottom(bottom + MAP_X_LABELS)
+        .margin_left(20)
+        .margin_right(10)
+        .set_label_area_size(LabelAreaPosition::Right, 85)
+        .build_cartesian_2d(0.0..1.0, lo..hi)
+        .map_err(|e| e.to_string())?;
+    bar.configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .y_desc("log₁₀ Σ (code units)")
+        .y_label_formatter(&|v| tick(*v, hi - lo))
+        .label_style(("sans-serif", 16))
+        .axis_desc_style(("sans-serif", 18))
+        .draw()
+        .map_err(|e| e.to_string())?;
+    let steps = 256;
+    bar.draw_series((0..steps).map(|s| {
+        let (a, b) = (s as f64 / steps as f64, (s + 1) as f64 / steps as f64);
+        let c = viridis((a + b) / 2.0);
+        Rectangle::new(
+            [(0.0, lo + (hi - lo) * a), (1.0, lo + (hi - lo) * b)],
+            c.filled(),
+        )
+    }))
+    .map_err(|e| e.to_string())?;
+    bar.draw_series(std::iter::once(Rectangle::new(
+        [(0.0, lo), (1.0, hi)],
+        BLACK.stroke_width(1),
+    )))
+    .map_err(|e| e.to_string())?;
+    Ok(pixels)
+}
+
+/// A map of the surface density Σ on the (x, y) plane of a polar mesh, coloured by
+/// log10 Σ between its 0.5th and 99.5th percentile (clipped outside), with a colour bar.
+///
+/// `r_faces` holds the n_r + 1 radial faces of the interior cells; φ has `n_phi` uniform
+/// cells on [0, 2π) (cell k spans [2πk/n_phi, 2π(k+1)/n_phi), counter-clockwise from +x);
+/// `density` is row-major [n_r][n_phi] (index i·n_phi + k). Non-positive Σ takes the
+/// lowest colour, NaN is grey, and the plane outside r_faces[0]..r_faces[n_r] stays
+/// white. The axes run from −r_out to r_out with equal aspect.
+pub fn polar_density_map(
+    path: &Path,
+    title: &str,
+    r_faces: &[f64],
+    n_phi: usize,
+    density: &[f64],
+) -> Result<(), IoError> {
+    check_polar(r_faces, n_phi, density).map_err(|e| IoError::new(path, e))?;
+    png(path, MAP_SIZE, |root| {
+        draw_polar_map(root, title, r_faces, n_phi, density).map(|_| ())
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// 1-D profiles
+// ---------------------------------------------------------------------------------------
+
+/// One panel of [`profiles_1d`]: a quantity (`label`, without units) on the shared x.
+#[derive(Debug, Clone, Copy)]
+pub struct Panel<'a> {
+    pub label: &'a str,
+    pub numerical: &'a [f64],
+    pub exact: Option<&'a [f64]>,
+}
+
+/// Panels of 1-D profiles sharing the x axis (one column; a 2×2 grid for 3–4 panels):
+/// the numerical values as dots and, where given, the exact solution as a line. Each
+/// panel's y range is its data's with 5% margins. Non-finite values are left out.
+pub fn profiles_1d(
+    path: &Path,
+    title: &str,
+    x: &[f64],
+    panels: &[Panel<'_>],
+) -> Result<(), IoError> {
+    let bad = |m: String| IoError::new(path, m);
+    if panels.is_empty() {
+        return Err(bad("no panels to plot".to_string()));
+    }
+    for p in panels {
+        if p.numerical.len() != x.len() {
+            return Err(bad(format!(
+                "panel '{}' has {} numerical values for {} x positions",
+                p.label,
+                p.numerical.len(),
+                x.len()
+            )));
+        }
+        if let Some(e) = p.exact.filter(|e| e.len() != x.len()) {
+            return Err(bad(format!(
+                "panel '{}' has {} exact values for {} x positions",
+                p.label,
+                e.len(),
+                x.len()
+            )));
+        }
+    }
+    // 2% on x: just enough that the end dots are not cut.
+    let (x_lo, x_hi) = padded_range(x.iter().copied(), 0.02)
+        .ok_or_else(|| bad("no finite x position to plot".to_string()))?;
+
+    let n = panels.len();
+    let (rows, cols) = if (3..=4).contains(&n) { (2, 2) } else { (n, 1) };
+    let size = if cols == 2 {
+        (1300, 860)
+    } else {
+        (1000, 60 + 320 * rows as u32)
+    };
+    png(path, size, |root| {
+        let body = root
+            .titled(title, ("sans-serif", 22))
+            .map_err(|e| e.to_string())?;
+        let areas = body.split_evenly((rows, cols));
+        for (idx, (p, area)) in panels.iter().zip(&areas).enumerate() {
+            let values = p.numerical.iter().chain(p.exact.unwrap_or(&[])).copied();
+            let (y_lo, y_hi) = padded_range(values, 0.05).unwrap_or((-1.0, 1.0));
+            let bottom_of_column = idx + cols >= n;
+            let mut chart = ChartBuilder::on(area)
+                .margin(12)
+                .x_label_area_size(if bottom_of_column { 50 } else { 30 })
+                .y_label_area_size(90)
+                .build_cartesian_2d(x_lo..x_hi, y_lo..y_hi)
+                .map_err(|e| e.to_string())?;
+            let y_span = y_hi - y_lo;
+            let x_span = x_hi - x_lo;
+            let x_fmt = |v: &f64| tick(*v, x_span);
+            let y_fmt = |v: &f64| tick(*v, y_span);
+            let mut mesh = chart.configure_mesh();
+            mesh.y_desc(format!("{} (code units)", p.label))
+                .x_label_formatter(&x_fmt)
+                .y_label_formatter(&y_fmt)
+                .label_style(("sans-serif", 15))
+                .axis_desc_style(("sans-serif", 17));
+            if bottom_of_column {
+                mesh.x_desc("x (code units)");
+            }
+            mesh.draw().map_err(|e| e.to_string())?;
+
+            let dots = colour(0, 2);
+            let line = colour(1, 2);
+            let finite =
+                |(&x, &y): (&f64, &f64)| (x.is_finite() && y.is_finite()).then_some((x, y));
+            // The exact line goes under the dots, but "numerical" comes first in the legend.
+            if let Some(exact) = p.exact {
+                chart
+                    .draw_series(LineSeries::new(
+                        x.iter().zip(exact).filter_map(finite),
+                        line.stroke_width(2),
+                    ))
+                    .map_err(|e| e.to_string())?;
+            }
+            chart
+                .draw_series(
+                    x.iter()
+                        .zip(p.numerical)
+                        .filter_map(finite)
+                        .map(|pt| Circle::new(pt, 2, dots.filled())),
+                )
+                .map_err(|e| e.to_string())?
+                .label("numerical")
+                .legend(move |(x, y)| Circle::new((x + 10, y), 3, dots.filled()));
+            if let Some(exact) = p.exact {
+                chart
+                    .draw_series(std::iter::empty::<PathElement<(f64, f64)>>())
+                    .map_err(|e| e.to_string())?
+                    .label("exact")
+                    .legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 20, y)], line.stroke_width(2))
+                    });
+                let all = x
+                    .iter()
+                    .zip(p.numerical)
+                    .chain(x.iter().zip(exact))
+                    .filter_map(finite);
+                chart
+                    .configure_series_labels()
+                    .position(legend_corner(all, (x_lo, x_hi), (y_lo, y_hi)))
+                    .background_style(WHITE.mix(0.85))
+                    .border_style(BLACK)
+                    .label_font(("sans-serif", 15))
+                    .draw()
+                    .map_err(|e| e.to_string())?;
+            }
+        }
+        Ok(())
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// Radial profiles
+// ---------------------------------------------------------------------------------------
+
+/// One resolution study of [`convergence`]: L1 errors at the given numbers of cells.
+#[derive(Debug, Clone, Copy)]
+pub struct ConvergenceSeries<'a> {
+    pub label: &'a str,
+    pub cells: &'a [f64],
+    pub l1_error: &'a [f64],
+}
+
+/// A log–log plot of the L1 error against the number of cells, one line with markers per
+/// series, with grey reference slopes N^-1 ("order 1") and N^-2 ("order 2") through the
+/// first point of the first series. Points that are not positive and finite are left out.
+pub fn convergence(
+    path: &Path,
+    title: &str,
+    series: &[ConvergenceSeries<'_>],
+) -> Result<(), IoError> {
+    let bad = |m: String| IoError::new(path, m);
+    for s in series {
+        if s.cells.len() != s.l1_error.len() {
+            return Err(bad(format!(
+                "series '{}' has {} resolutions but {} errors",
+                s.label,
+                s.cells.len(),
+                s.l1_error.len()
+            )));
+        }
+    }
+    let usable = |(&n, &e): (&f64, &f64)| {
+        (n.is_finite() && n > 0.0 && e.is_finite() && e > 0.0).then_some((n, e))
+    };
+    let points: Vec<Vec<(f64, f64)>> = series
+        .iter()
+        .map(|s| s.cells.iter().zip(s.l1_error).filter_map(usable).collect())
+        .collect();
+    let Some(&anchor) = points.iter().flatten().next() else {
+        return Err(bad(
+            "no positive, finite (cells, L1 error) point to plot".to_string()
+        ));
+    };
+    let (n_lo, n_hi) = points
+        .iter()
+        .flatten()
+        .fold((f64::INFINITY, 0.0f64), |(lo, hi), p| {
+            (lo.min(p.0), hi.max(p.0))
+        });
+    let reference = |order: f64| -> Vec<(f64, f64)> {
+        [n_lo, n_hi]
+            .iter()
+            .map(|&n| (n, anchor.1 * (n / anchor.0).powf(-order)))
+            .collect()
+    };
+    let (ref1, ref2) = (reference(1.0), reference(2.0));
+    let (e_lo, e_hi) = points
+        .iter()
+        .flatten()
+        .chain(&ref1)
+        .chain(&ref2)
+        .fold((f64::INFINITY, 0.0f64), |(lo, hi), p| {
+            (lo.min(p.1), hi.max(p.1))
+        });
+    let (x_lo, x_hi) = (n_lo / 1.3, n_hi * 1.3);
+    let (y_lo, y_hi) = (e_lo / 1.6, e_hi * 1.6);
+    // Ticks at the resolutions used (at most 12 of them), not at plotters' powers of ten.
+    let mut x_ticks: Vec<f64> = points.iter().flatten().map(|p| p.0).collect();
+    x_ticks.sort_unstable_by(f64::total_cmp);
+    x_ticks.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * b.abs());
+    let keep = x_ticks.len().div_ceil(12);
+    let x_ticks: Vec<f64> = x_ticks.into_iter().step_by(keep.max(1)).collect();
+
+    png(path, (950, 750), |root| {
+        let mut chart = ChartBuilder::on(root)
+            .caption(title, ("sans-serif", 22))
+            .margin(15)
+            .x_label_area_size(50)
+            .y_label_area_size(90)
+            .build_cartesian_2d(
+                (x_lo..x_hi).log_scale().with_key_points(x_ticks.clone()),
+                (y_lo..y_hi).log_scale(),
+            )
+            .map_err(|e| e.to_string())?;
+        chart
+            .configure_mesh()
+            .x_desc("number of cells")
+            .y_desc("L1 error (code units)")
+            .x_label_formatter(&|v| {
+                if *v >= 1.0 && (v - v.round()).abs() < 1e-6 * v {
+                    format!("{}", v.round())
+                } else {
+                    tick(*v, *v)
+                }
+            })
+            .y_label_formatter(&|v| format!("{v:.0e}"))
+            .label_style(("sans-serif", 16))
+            .axis_desc_style(("sans-serif", 18))
+            .draw()
+            .map_err(|e| e.to_string())?;
+
+        let grey = RGBColor(120, 120, 120);
+        for (line, order, dash, gap) in [(ref1, "order 1", 10, 6), (ref2, "order 2", 3, 4)] {
+            chart
+                .draw_series(DashedLineSeries::new(line, dash, gap, grey.stroke_width(2)))
+                .map_err(|e| e.to_string())?
+                .label(order)
+                .legend(move |(x, y)| {
+                    plotters::element::DashedPathElement::new(
+                        vec![(x, y), (x + 24, y)],
+                        dash,
+                        gap,
+                        grey.stroke_width(2),
+                    )
+                });
+        }
+        let n = series.len();
+        for (i, (s, pts)) in series.iter().zip(&points).enumerate() {
+            let col = colour(i, n);
+            chart
+                .draw_series(LineSeries::new(pts.iter().copied(), col.stroke_width(2)))
+                .map_err(|e| e.to_string())?
+                .label(s.label)
+                .legend(move |(x, y)| {
+                    EmptyElement::at((x, y))
+                        + PathElement::new(vec![(0, 0), (24, 0)], col.stroke_width(2))
+                        + Circle::new((12, 0), 4, col.filled())
+                });
+            chart
+                .draw_series(pts.iter().map(|&p| Circle::new(p, 4, col.filled())))
+                .map_err(|e| e.to_string())?;
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 15))
+            .draw()
+            .map_err(|e| e.to_string())
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn is_png(path: &Path) -> bool {
+        let bytes = std::fs::read(path).unwrap();
+        bytes.len() > 1000 && bytes.starts_with(b"\x89PNG\r\n\x1a\n")
+    }
+
+    fn uniform_faces(r_in: f64, r_out: f64, n_r: usize) -> Vec<f64> {
+        (0..=n_r)
+            .map(|i| r_in + (r_out - r_in) * i as f64 / n_r as f64)
+            .collect()
+    }
+
+    #[test]
+    fn polar_map_writes_a_png() {
+        let dir = tempfile::tempdir().unwrap();
+        let faces = uniform_faces(0.2, 2.0, 16);
+        let (n_r, n_phi) = (16, 32);
+        let density: Vec<f64> = (0..n_r * n_phi).map(|c| 1.0 + c as f64).collect();
+        let path = dir.path().join("map.png");
+        polar_density_map(&path, "map", &faces, n_phi, &density).unwrap();
+        assert!(is_png(&path));
+        // Axisymmetric, with zeros and a NaN.
+        let mut ring = vec![1.0; n_r];
+        ring[0] = 0.0;
+        ring[1] = f64::NAN;
+        let path = dir.path().join("ring.png");
+        polar_density_map(&path, "ring", &faces, 1, &ring).unwrap();
+        assert!(is_png(&path));
+        // No positive value at all.
+        let path = dir.path().join("vacuum.png");
+        polar_density_map(&path, "vacuum", &faces, 1, &vec![0.0; n_r]).unwrap();
+        assert!(is_png(&path));
+    }
+
+    #[test]
+    fn polar_map_rejects_bad_meshes() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("bad.png");
+        let faces = uniform_faces(0.5, 1.0, 4);
+        for (faces, n_phi, len) in [
+            (faces.clone(), 8, 31),
+            (faces.clone(), 0, 0),
+            (vec![1.0], 8, 0),
+            (vec![1.0, 0.5, 2.0], 1, 2),
+            (vec![-1.0, 0.5], 1, 1),
+            (vec![0.0, f64::NAN], 1, 1),
+        ] {
+            let err = polar_density_map(&path, "bad", &faces, n_phi, &vec![1.0; len]);
+            assert!(err.is_err(), "{faces:?} {n_phi} {len}");
+        }
+        assert!(!path.exists());
+    }
+
+    #[test]
+    fn cells_are_found_counter_clockwise_from_x() {
+        let faces = [1.0, 2.0, 3.0];
+        let n_phi = 4;
+        assert_eq!(cell_at(1.5, 0.1, &faces, n_phi), Some(0));
+        assert_eq!(cell_at(0.1, 1.5, &faces, n_phi), Some(0));
+        assert_eq!(cell_at(-0.1, 1.5, &faces, n_phi), Some(1));
+        assert_eq!(cell_at(-1.5, 0.1, &faces, n_phi), Some(1));
+        assert_eq!(cell_at(-1.5, -0.1, &faces, n_phi), Some(2));
+        assert_eq!(cell_at(1.5, -0.1, &faces, n_phi), Some(3));
+        assert_eq!(cell_at(2.5, 0.1, &faces, n_phi), Some(4));
+        assert_eq!(cell_at(3.0, 0.0, &faces, n_phi), Some(4));
+        assert_eq!(cell_at(0.5, 0.0, &faces, n_phi), None);
+        assert_eq!(cell_at(3.1, 0.0, &faces, n_phi), None);
+    }
+
+    #[test]
+    fn the_map_is_square_and_oriented() {
+        // Σ is 10 in the quadrant φ ∈ [0, π/2) and 1 elsewhere: the pixels up-right of the
+        // centre take the top colour, the others the bottom one.
+        let faces = [0.0, 1.0];
+        let density = [10.0, 1.0, 1.0, 1.0];
+        let (w, h) = MAP_SIZE;
+        let mut buf = vec![0u8; (w * h * 3) as usize];
+        let (xs, ys) = {
+            ensure_font();
+            let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+            root.fill(&WHITE).unwrap();
+            let px = draw_polar_map(&root, "quadrant", &faces, 4, &density).unwrap();
+            root.present().unwrap();
+            px
+        };
+        assert_eq!(xs.end - xs.start, ys.end - ys.start, "{xs:?} {ys:?}");
+        let pixel = |x: i32, y: i32| {
+            let o = ((y as u32 * w + x as u32) * 3) as usize;
+            RGBColor(buf[o], buf[o + 1], buf[o + 2])
+        };
+        let (cx, cy) = ((xs.start + xs.end) / 2, (ys.start + ys.end) / 2);
+        let q = (xs.end - xs.start) / 4;
+        let (top, bottom) = (viridis(1.0), viridis(0.0));
+        assert_eq!(pixel(cx + q, cy - q), top); // +x, +y
+        assert_eq!(pixel(cx - q, cy - q), bottom);
+        assert_eq!(pixel(cx - q, cy + q), bottom);
+        assert_eq!(pixel(cx + q, cy + q), bottom);
+        // Outside r_out: white.
+        assert_eq!(pixel(xs.start + 2, ys.start + 2), WHITE);
+    }
+
+    #[test]
+    fn the_colour_scale_clips_at_the_percentiles() {
+        let mut d: Vec<f64> = (1..=1000).map(|i| i as f64).collect();
+        d.push(1e30);
+        d.push(0.0);
+        let (lo, hi) = log_scale_range(&d);
+        assert!(lo > 0.0 && lo < 1.0, "{lo}");
+        assert!(hi > 2.9 && hi < 3.0, "{hi}");
+        assert_eq!(
+            log_scale_range(&[2.0; 5]).1 - log_scale_range(&[2.0; 5]).0,
+            1.0
+        );
+        assert_eq!(density_colour(1e30, (lo, hi)), viridis(1.0));
+    }
+
+    #[test]
+    fn ranges_and_ticks() {
+        assert_eq!(padded_range([0.0, 10.0], 0.05), Some((-0.5, 10.5)));
+        let (lo, hi) = padded_range([2.0, 2.0], 0.05).unwrap();
+        assert!((lo - 1.9).abs() < 1e-12 && (hi - 2.1).abs() < 1e-12);
+        let (lo, hi) = padded_range([0.0], 0.05).unwrap();
+        assert_eq!((lo, hi), (-1e-12, 1e-12));
+        assert_eq!(padded_range([f64::NAN], 0.05), None);
+        assert_eq!(tick(0.30000000000000004, 1.0), "0.3");
+        assert_eq!(tick(1e-17, 1.0), "0");
+        assert_eq!(tick(1.5e-4, 1e-3), "1.5e-4");
+        assert_eq!(tick(-2.0, 4.0), "-2");
+    }
+
+    #[test]
+    fn profiles_1d_writes_a_png_and_rejects_bad_lengths() {
+        let dir = tempfile::tempdir().unwrap();
+        let x: Vec<f64> = (0..50).map(|i| (i as f64 + 0.5) / 50.0).collect();
+        let rho: Vec<f64> = x
+            .iter()
+            .map(|&x| if x < 0.5 { 1.0 } else { 0.125 })
+            .collect();
+        let flat = vec![3.0; 50];
+        for n in 1..=5 {
+            let panels: Vec<Panel<'_>> = (0..n)
+                .map(|i| Panel {
+                    label: "density",
+                    numerical: if i == 1 { &flat } else { &rho },
+                    exact: (i % 2 == 0).then_some(&rho[..]),
+                })
+                .collect();
+            let path = dir.path().join(format!("profiles{n}.png"));
+            profiles_1d(&path, "Sod", &x, &panels).unwrap();
+            assert!(is_png(&path));
+        }
+        let path = dir.path().join("bad.png");
+        let short = [1.0; 3];
+        let bad = Panel {
+            label: "density",
+            numerical: &rho,
+            exact: Some(&short),
+        };
+        assert!(profiles_1d(&path, "bad", &x, &[bad]).is_err());
+        let bad = Panel {
+            label: "density",
+            numerical: &short,
+            exact: None,
+        };
+        assert!(profiles_1d(&path, "bad", &x, &[bad]).is_err());
+        assert!(profiles_1d(&path, "bad", &x, &[]).is_err());
+        assert!(!path.exists());
+    }
+
+    #[test]
+    fn convergence_writes_a_png_and_rejects_bad_input() {
+        let dir = tempfile::tempdir().unwrap();
+        let cells = [32.0, 64.0, 128.0, 256.0];
+        let first = [1e-2, 5.2e-3, 2.6e-3, 1.3e-3];
+        let second = [1e-2, 2.6e-3, 6.4e-4, 0.0];
+        let series = [
+            ConvergenceSeries {
+                label: "first order",
+                cells: &cells,
+                l1_error: &first,
+            },
+            ConvergenceSeries {
+                label: "second order",
+                cells: &cells,
+                l1_error: &second,
+            },
+        ];
+        let path = dir.path().join("convergence.png");
+        convergence(&path, "convergence", &series).unwrap();
+        assert!(is_png(&path));
+        let path = dir.path().join("bad.png");
+        let bad = ConvergenceSeries {
+            label: "bad",
+            cells: &cells,
+            l1_error: &first[1..],
+        };
+        assert!(convergence(&path, "bad", &[bad]).is_err());
+        let zero = ConvergenceSeries {
+            label: "zero",
+            cells: &cells,
+            l1_error: &[0.0; 4],
+        };
+        assert!(convergence(&path, "bad", &[zero]).is_err());
+        assert!(convergence(&path, "bad", &[]).is_err());
+        assert!(!path.exists());
+    }
+}

@@ -1,0 +1,436 @@
+//! `roche run` for a scene with `[grid]`: the grid solver from scene to run directory.
+//!
+//! Writes `scene.toml`, `snap-NNNN.nc` (primitive fields on the mesh), `series.nc` (mass,
+//! momentum and angular momentum), `summary.json` and PNGs: a Σ map on the (x, y) plane for
+//! polar meshes, numerical-vs-exact profiles for a shock tube, the ring profiles for a
+//! viscous ring.
+
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+use roche_grid::riemann::FaceState;
+use roche_grid::riemann::exact::sample_adiabatic;
+use roche_grid::{Fields, Geometry, Mesh, Simulation};
+use roche_io::{
+    AttrValue, Format, GridCoordinates, GridSnapshot, Series, Summary, snapshot_file_name,
+};
+use roche_scene::{Disk, Scene};
+
+use crate::Failure;
+use crate::grid_plots::{self, Panel};
+use crate::plots;
+use crate::ring_analysis::{self, RingProfiles};
+use crate::run::{RunOutcome, SERIES_SAMPLES, prepare_dir, progress_bar};
+
+/// Runs a validated grid scene into `dir`.
+pub fn run_grid_scene(
+    scene: &Scene,
+    origin: &str,
+    dir: &Path,
+    progress: bool,
+    format: Format,
+) -> Result<RunOutcome, Failure> {
+    let built = Instant::now();
+    let mut sim = Simulation::new(scene).map_err(|e| Failure::User(format!("{origin}: {e}")))?;
+    prepare_dir(dir)?;
+    let io = |e: roche_io::IoError| Failure::User(e.to_string());
+    roche_io::write_text_atomic(&dir.join("scene.toml"), &scene.to_toml()).map_err(io)?;
+    let meta: Vec<(String, AttrValue)> = vec![
+        ("scene".into(), AttrValue::Text(scene.name.clone())),
+        ("solver".into(), AttrValue::Text("grid".into())),
+        (
+            "description".into(),
+            AttrValue::Text(scene.description.clone()),
+        ),
+    ];
+    let n_snap = scene.run.snapshots;
+    let n_samples = SERIES_SAMPLES.div_ceil(n_snap) * n_snap;
+    let t_end = scene.run.t_end;
+
+    let mut series = Series::default();
+    let initial = sim.fields();
+    let mut ring_profiles = vec![azimuthal_average(sim.mesh(), &initial.density)];
+    let mut times = vec![0.0];
+    record(&sim, &mut series);
+    write_snapshot(&sim, &initial, dir, 0, &meta, format)?;
+
+    let bar = progress_bar(progress, t_end);
+    let started = Instant::now();
+    let mut last_draw = Instant::now();
+    let mut next_sample = 1;
+    let mut last = initial.clone();
+    for k in 1..=n_snap {
+        let t = t_end * k as f64 / n_snap as f64;
+        while sim.time() < t {
+            let step = sim.step_towards(t).and_then(|r| {
+                if sim.steps() > scene.run.max_steps {
+                    Err(roche_grid::NumericalFailure {
+                        time: sim.time(),
+                        step: sim.steps(),
+                        what: format!(
+                            "run.max_steps = {} exceeded (dt = {:.3e})",
+                            scene.run.max_steps, r.dt
+                        ),
+                        cell: None,
+                    })
+                } else {
+                    Ok(r)
+                }
+            });
+            if let Err(e) = step {
+                bar.abandon();
+                series
+                    .write(&dir.join("series.nc"), &meta, format)
+                    .map_err(io)?;
+                return Err(Failure::Numerical(format!(
+                    "{e}; the last good snapshot is {}",
+                    dir.join(snapshot_file_name(k - 1)).display()
+                )));
+            }
+            let sample_time = t_end * next_sample as f64 / n_samples as f64;
+            if sim.time() >= sample_time && sim.time() < t {
+                record(&sim, &mut series);
+                while t_end * next_sample as f64 / n_samples as f64 <= sim.time() {
+                    next_sample += 1;
+                }
+            }
+            if last_draw.elapsed() > Duration::from_millis(200) {
+                last_draw = Instant::now();
+                let rate = sim.steps() as f64 / started.elapsed().as_secs_f64();
+                bar.set_position((sim.time() / t_end * 1000.0) as u64);
+                bar.set_message(format!(
+                    "t = {:.3}/{t_end} · {} steps · {rate:.0} steps/s",
+                    sim.time(),
+                    sim.steps()
+                ));
+            }
+        }
+        record(&sim, &mut series);
+        next_sample = k * n_samples / n_snap + 1;
+        last = sim.fields();
+        ring_profiles.push(azimuthal_average(sim.mesh(), &last.density));
+        times.push(sim.time());
+        write_snapshot(&sim, &last, dir, k, &meta, format)?;
+        series
+            .write(&dir.join("series.nc"), &meta, format)
+            .map_err(io)?;
+    }
+    bar.finish_and_clear();
+    let wall = started.elapsed().as_secs_f64();
+
+    let mesh = sim.mesh();
+    let mut summary = Summary::new();
+    summary.push("scene", scene.name.as_str(), "", "scene name");
+    summary.push("solver", "grid", "", "the solver that ran");
+    summary.push(
+        "riemann_solver",
+        format!("{:?}", sim.scheme().riemann)
+            .to_lowercase()
+            .as_str(),
+        "",
+        "the numerical flux",
+    );
+    summary.push("cells", mesh.cells() as i64, "1", "interior cells");
+    summary.push(
+        "threads",
+        rayon::current_num_threads() as i64,
+        "1",
+        "worker threads",
+    );
+    summary.push("steps", sim.steps() as i64, "1", "time steps taken");
+    summary.push(
+        "wall_seconds",
+        wall,
+        "s",
+        "wall-clock time of the time integration",
+    );
+    summary.push(
+        "setup_seconds",
+        (started - built).as_secs_f64(),
+        "s",
+        "wall-clock time of building the initial state",
+    );
+    summary.push(
+        "cell_updates_per_second",
+        mesh.cells() as f64 * sim.steps() as f64 / wall,
+        "1/s",
+        "interior cells times steps per wall-clock second (a step is both RK stages)",
+    );
+    summary.push(
+        "density_floor_hits",
+        sim.floor_count() as i64,
+        "1",
+        "cells raised to grid.density_floor, summed over stages",
+    );
+    if sim.is_adiabatic() {
+        summary.push(
+            "pressure_floor_hits",
+            sim.pressure_floor_count() as i64,
+            "1",
+            "cells raised to grid.pressure_floor, summed over stages",
+        );
+    }
+    conservation_figures(&series, mesh.geometry, &mut summary);
+    deviation_figures(mesh, &initial, &last, &mut summary);
+
+    let exact = shock_tube_exact(scene, mesh, sim.time());
+    if let Some(exact) = &exact {
+        let dx = mesh.width1(mesh.g1);
+        let l1 = |num: &[f64], ex: &[f64]| -> f64 {
+            num.iter().zip(ex).map(|(a, b)| (a - b).abs()).sum::<f64>() * dx
+        };
+        summary.push(
+            "l1_error",
+            l1(&last.density, &exact.density),
+            "M L-2",
+            "sum |rho - rho_exact| dx at t_end (exact: Toro's exact Riemann solution at cell centres)",
+        );
+        summary.push(
+            "l1_error_velocity",
+            l1(&last.velocity1, &exact.velocity1),
+            "L T-1",
+            "sum |u - u_exact| dx at t_end",
+        );
+        summary.push(
+            "l1_error_pressure",
+            l1(&last.pressure, &exact.pressure),
+            "M T-2",
+            "sum |P - P_exact| dx at t_end",
+        );
+    }
+    let ring = match mesh.geometry {
+        Geometry::Polar => {
+            let edges = mesh.face1[mesh.g1..=mesh.g1 + mesh.n1].to_vec();
+            ring_analysis::analyse(
+                scene,
+                RingProfiles::Mesh {
+                    times: &times,
+                    edges: &edges,
+                    sigma: &ring_profiles,
+                },
+            )
+        }
+        Geometry::Cartesian => None,
+    };
+    if let Some(ring) = &ring {
+        ring.push_figures(&mut summary);
+    }
+    roche_io::write_summary(&dir.join("summary.json"), &summary).map_err(io)?;
+
+    if scene.output.plots {
+        let title = format!("{} at t = {:.4}", scene.name, sim.time());
+        match mesh.geometry {
+            Geometry::Polar => {
+                grid_plots::polar_density_map(
+                    &dir.join("density.png"),
+                    &title,
+                    &mesh.face1[mesh.g1..=mesh.g1 + mesh.n1],
+                    mesh.n2,
+                    &last.density,
+                )
+                .map_err(io)?;
+                if let Some(ring) = &ring {
+                    plots::ring_profiles(&dir.join("ring.png"), scene, ring).map_err(io)?;
+                }
+            }
+            Geometry::Cartesian if mesh.n2 == 1 => {
+                let x = &mesh.centre1[mesh.g1..mesh.g1 + mesh.n1];
+                let pick = |f: fn(&Fields) -> &Vec<f64>| exact.as_ref().map(|e| f(e).as_slice());
+                let panels = [
+                    Panel {
+                        label: "density",
+                        numerical: &last.density,
+                        exact: pick(|f| &f.density),
+                    },
+                    Panel {
+                        label: "velocity",
+                        numerical: &last.velocity1,
+                        exact: pick(|f| &f.velocity1),
+                    },
+                    Panel {
+                        label: "pressure",
+                        numerical: &last.pressure,
+                        exact: pick(|f| &f.pressure),
+                    },
+                ];
+                grid_plots::profiles_1d(&dir.join("profiles.png"), &title, x, &panels)
+                    .map_err(io)?;
+            }
+            Geometry::Cartesian => {}
+        }
+    }
+    Ok(RunOutcome {
+        dir: dir.to_path_buf(),
+        summary,
+    })
+}
+
+/// The exact solution of a shock-tube scene at time `t`, at the cell centres.
+fn shock_tube_exact(scene: &Scene, mesh: &Mesh, t: f64) -> Option<Fields> {
+    let Disk::ShockTube { left, right, x0 } = scene.disk else {
+        return None;
+    };
+    let gamma = scene.eos.gamma?;
+    let state = |s: [f64; 3]| FaceState {
+        density: s[0],
+        velocity_normal: s[1],
+        velocity_transverse: 0.0,
+        pressure: s[2],
+    };
+    let (l, r) = (state(left), state(right));
+    let mut f = Fields {
+        density: Vec::new(),
+        velocity1: Vec::new(),
+        velocity2: Vec::new(),
+        pressure: Vec::new(),
+    };
+    for i in mesh.interior1() {
+        let w = sample_adiabatic(&l, &r, gamma, (mesh.centre1[i] - x0) / t);
+        for _ in mesh.interior2() {
+            f.density.push(w.density);
+            f.velocity1.push(w.velocity_normal);
+            f.velocity2.push(w.velocity_transverse);
+            f.pressure.push(w.pressure);
+        }
+    }
+    Some(f)
+}
+
+/// Σ averaged over direction 2 at each row (the azimuthal average on a polar mesh).
+fn azimuthal_average(mesh: &Mesh, density: &[f64]) -> Vec<f64> {
+    density
+        .chunks(mesh.n2)
+        .map(|row| row.iter().sum::<f64>() / mesh.n2 as f64)
+        .collect()
+}
+
+fn record(sim: &Simulation, series: &mut Series) {
+    let mesh = sim.mesh();
+    let totals = sim.totals();
+    let (px, py, l) = match mesh.geometry {
+        Geometry::Cartesian => {
+            let f = sim.fields();
+            let mut l = 0.0;
+            for (k, i) in mesh.interior1().enumerate() {
+                for (m, j) in mesh.interior2().enumerate() {
+                    let (x, y) = mesh.cartesian_position(i, j);
+                    let c = k * mesh.n2 + m;
+                    l += mesh.volume[i] * f.density[c] * (x * f.velocity2[c] - y * f.velocity1[c]);
+                }
+            }
+            (totals.momentum1, totals.momentum2, l)
+        }
+        Geometry::Polar => {
+            let f = sim.fields();
+            let (mut px, mut py) = (0.0, 0.0);
+            for (k, i) in mesh.interior1().enumerate() {
+                for (m, j) in mesh.interior2().enumerate() {
+                    let (s, c) = mesh.centre2(j).sin_cos();
+                    let n = k * mesh.n2 + m;
+                    let dm = mesh.volume[i] * f.density[n];
+                    px += dm * (f.velocity1[n] * c - f.velocity2[n] * s);
+                    py += dm * (f.velocity1[n] * s + f.velocity2[n] * c);
+                }
+            }
+            (px, py, totals.momentum2)
+        }
+    };
+    series.time.push(sim.time());
+    series.mass.push(totals.mass);
+    series.momentum_x.push(px);
+    series.momentum_y.push(py);
+    series.angular_momentum.push(l);
+    // The grid solver does not measure the dissipation rate yet.
+    series.dissipation_rate.push(f64::NAN);
+}
+
+fn write_snapshot(
+    sim: &Simulation,
+    fields: &Fields,
+    dir: &Path,
+    index: usize,
+    meta: &[(String, AttrValue)],
+    format: Format,
+) -> Result<(), Failure> {
+    let mesh = sim.mesh();
+    let coordinates = match mesh.geometry {
+        Geometry::Polar => GridCoordinates::Polar {
+            r: mesh.centre1[mesh.interior1()].to_vec(),
+            r_edges: mesh.face1[mesh.g1..=mesh.g1 + mesh.n1].to_vec(),
+            phi: mesh.interior2().map(|j| mesh.centre2(j)).collect(),
+        },
+        Geometry::Cartesian => GridCoordinates::Cartesian {
+            x: mesh.centre1[mesh.interior1()].to_vec(),
+            y: if mesh.n2 > 1 {
+                mesh.interior2().map(|j| mesh.centre2(j)).collect()
+            } else {
+                Vec::new()
+            },
+        },
+    };
+    let snap = GridSnapshot {
+        time: sim.time(),
+        coordinates,
+        density: fields.density.clone(),
+        velocity1: fields.velocity1.clone(),
+        velocity2: fields.velocity2.clone(),
+        pressure: fields.pressure.clone(),
+    };
+    snap.write(&dir.join(snapshot_file_name(index)), meta, format)
+        .map_err(|e| Failure::User(e.to_string()))
+}
+
+fn conservation_figures(series: &Series, geometry: Geometry, summary: &mut Summary) {
+    let max_rel = |v: &[f64]| {
+        let v0 = v[0];
+        v.iter().map(|x| ((x - v0) / v0).abs()).fold(0.0, f64::max)
+    };
+    summary.push(
+        "mass_rel_drift",
+        max_rel(&series.mass),
+        "1",
+        "max |M(t) - M(0)| / M(0) over the run (boundary fluxes included)",
+    );
+    if geometry == Geometry::Polar {
+        summary.push(
+            "angular_momentum_rel_drift",
+            max_rel(&series.angular_momentum),
+            "1",
+            "max |L(t) - L(0)| / |L(0)| over the run (boundary fluxes included)",
+        );
+    }
+}
+
+/// How far the state moved from the initial one: `l1_change` (density, mass-normalised) and
+/// `max_deviation` (every primitive, each in its natural scale).
+fn deviation_figures(mesh: &Mesh, initial: &Fields, last: &Fields, summary: &mut Summary) {
+    let (mut change, mut mass, mut worst) = (0.0, 0.0, 0.0f64);
+    for (k, i) in mesh.interior1().enumerate() {
+        for m in 0..mesh.n2 {
+            let n = k * mesh.n2 + m;
+            let v = mesh.volume[i];
+            change += (last.density[n] - initial.density[n]).abs() * v;
+            mass += initial.density[n] * v;
+            let speed = (initial.pressure[n] / initial.density[n]).sqrt();
+            let deviations = [
+                (last.density[n] / initial.density[n] - 1.0).abs(),
+                (last.pressure[n] / initial.pressure[n] - 1.0).abs(),
+                (last.velocity1[n] - initial.velocity1[n]).abs() / speed,
+                (last.velocity2[n] - initial.velocity2[n]).abs() / speed,
+            ];
+            worst = deviations.iter().fold(worst, |a, &b| a.max(b));
+        }
+    }
+    summary.push(
+        "l1_change",
+        change / mass,
+        "1",
+        "sum |Sigma(t_end) - Sigma(0)| dA / M(0): the error of a steady problem",
+    );
+    summary.push(
+        "max_deviation",
+        worst,
+        "1",
+        "max over cells of |rho/rho0 - 1|, |P/P0 - 1|, |v - v0| / (P0/rho0)^(1/2) at t_end",
+    );
+}

@@ -1,0 +1,215 @@
+//! The grid solver's validation problems: Riemann problems against Toro's exact solutions,
+//! a steady Keplerian disk, the well-balanced and conservation checks, and the viscous
+//! ring (REFERENCES 1, 6.1, 6.3).
+
+use crate::study::{Resolution, Study, Variant};
+
+/// Sod's shock tube (Toro test 1).
+pub const SOD_SCENE: &str = include_str!("../sod.toml");
+/// Toro's tests 2–5.
+pub const TORO_SCENES: [(&str, &str); 4] = [
+    ("test2", include_str!("../toro-2.toml")),
+    ("test3", include_str!("../toro-3.toml")),
+    ("test4", include_str!("../toro-4.toml")),
+    ("test5", include_str!("../toro-5.toml")),
+];
+/// The steady Keplerian disk.
+pub const KEPLERIAN_SCENE: &str = include_str!("../keplerian-disk.toml");
+/// The viscous ring on the grid.
+pub const RING_GRID_SCENE: &str = include_str!("../ring-spreading-grid.toml");
+
+/// The seed scene's ring widened to l = 0.1, where the viscous time across the ring,
+/// l²/ν = 40, is long against the orbital period (4.9 at r0) and the thin-disk (LBP) equation
+/// holds: the mesh r ∈ [0.2, 1.8] with Δr = l/40, run to τ = 12 ν t / r0² = 0.083.
+pub const WIDE_RING: &[&str] = &[
+    "name=\"ring-spreading-grid-wide\"",
+    "disk.width=0.1",
+    "grid.mesh.r_in=0.2",
+    "grid.mesh.r_out=1.8",
+    "grid.mesh.n_r=640",
+    "run.t_end=20.0",
+    "run.snapshots=4",
+];
+
+/// Uniform gas at rest on a polar mesh, no gravity, walls at both radii (REFERENCES 6.3.1):
+/// `dt = 0.4 / max(c/Δr + c/(r Δφ)) = 5.03e-3`, so t = 5.1 takes 1014 steps.
+pub const WELL_BALANCED_SCENE: &str = r#"
+name = "well-balanced"
+description = "uniform adiabatic gas at rest on a 64 x 128 polar mesh: must stay at rest"
+[gravity]
+kind = "none"
+[disk]
+profile = "uniform"
+density = 1.0
+[eos]
+kind = "adiabatic"
+gamma = 1.4
+sound_speed = 1.0
+[viscosity]
+kind = "none"
+[grid]
+riemann = "osher"
+[grid.mesh]
+kind = "polar"
+n_r = 64
+n_phi = 128
+r_in = 0.4
+r_out = 2.5
+spacing = "uniform"
+inner = "reflecting"
+outer = "reflecting"
+[run]
+t_end = 5.1
+snapshots = 1
+"#;
+
+/// An axisymmetric isothermal disk between walls: the walls give no pressure support, so
+/// the edges relax with sound waves and epicycles while mass and angular momentum may change
+/// only by round-off. 10 orbits at the inner edge (P(0.4) = 1.59).
+pub const CONSERVATION_SCENE: &str = r#"
+name = "conservation"
+description = "Sigma ~ 1/r disk between reflecting walls, 64 x 128 cells, 10 inner orbits"
+[gravity]
+kind = "point-mass"
+[disk]
+profile = "power-law"
+sigma0 = 1.0
+r_in = 0.3
+r_out = 3.0
+index = 1.0
+[eos]
+kind = "isothermal"
+sound_speed = 0.05
+[viscosity]
+kind = "none"
+[grid]
+riemann = "osher"
+[grid.mesh]
+kind = "polar"
+n_r = 64
+n_phi = 128
+r_in = 0.4
+r_out = 2.5
+spacing = "log"
+inner = "reflecting"
+outer = "reflecting"
+[run]
+t_end = 15.9
+snapshots = 2
+"#;
+
+const SOLVERS: [&str; 3] = ["osher", "hllc", "exact"];
+
+fn order_overrides(second: bool) -> Vec<String> {
+    if second {
+        vec![
+            "grid.reconstruction=\"plm\"".into(),
+            "grid.integrator=\"rk2\"".into(),
+        ]
+    } else {
+        vec![
+            "grid.reconstruction=\"constant\"".into(),
+            "grid.integrator=\"rk1\"".into(),
+        ]
+    }
+}
+
+fn riemann_variants(prefix: &str, scene: &'static str) -> Vec<Variant> {
+    let mut v = Vec::new();
+    for solver in SOLVERS {
+        for second in [false, true] {
+            let mut overrides = vec![format!("grid.riemann=\"{solver}\"")];
+            overrides.extend(order_overrides(second));
+            v.push(Variant {
+                label: format!(
+                    "{prefix}{solver}.{}",
+                    if second { "second" } else { "first" }
+                ),
+                scene,
+                overrides,
+            });
+        }
+    }
+    v
+}
+
+fn line_resolutions(quick: bool) -> Vec<Resolution> {
+    let n: &[usize] = if quick {
+        &[100, 200, 400]
+    } else {
+        &[100, 200, 400, 800]
+    };
+    n.iter()
+        .map(|&cells| Resolution {
+            cells,
+            overrides: vec![format!("grid.mesh.n_x={cells}")],
+        })
+        .collect()
+}
+
+/// `sod`: every Riemann solver at first and second order, N = 100…800.
+pub fn sod_study(quick: bool) -> Study {
+    Study {
+        variants: riemann_variants("", SOD_SCENE),
+        resolutions: line_resolutions(quick),
+        error_figure: "l1_error",
+        title: "Sod shock tube: L1 error of density",
+    }
+}
+
+/// `toro`: Toro's tests 2–5, every solver at first and second order.
+pub fn toro_study(quick: bool) -> Study {
+    Study {
+        variants: TORO_SCENES
+            .iter()
+            .flat_map(|(name, scene)| riemann_variants(&format!("{name}."), scene))
+            .collect(),
+        resolutions: line_resolutions(quick),
+        error_figure: "l1_error",
+        title: "Toro tests 2-5: L1 error of density",
+    }
+}
+
+/// `keplerian-convergence`: the steady disk over 10 inner orbits at n_r = 32…256.
+///
+/// The flow is axisymmetric, so the azimuthal fluxes of identical neighbours cancel exactly
+/// and the result does not depend on n_φ except through the time step: n_φ = 4 keeps the
+/// azimuthal sweep in the loop at a small cost.
+pub fn keplerian_study(quick: bool) -> Study {
+    let n: &[usize] = if quick {
+        &[32, 64, 128]
+    } else {
+        &[32, 64, 128, 256]
+    };
+    let base = vec![
+        "name=\"keplerian-convergence\"".to_string(),
+        "grid.mesh.n_phi=4".into(),
+        "run.t_end=15.9".into(),
+        "run.snapshots=1".into(),
+        "output.plots=false".into(),
+    ];
+    let variants = ["osher", "hllc"]
+        .iter()
+        .map(|solver| {
+            let mut overrides = base.clone();
+            overrides.push(format!("grid.riemann=\"{solver}\""));
+            Variant {
+                label: format!("{solver}.second"),
+                scene: KEPLERIAN_SCENE,
+                overrides,
+            }
+        })
+        .collect();
+    Study {
+        variants,
+        resolutions: n
+            .iter()
+            .map(|&cells| Resolution {
+                cells,
+                overrides: vec![format!("grid.mesh.n_r={cells}")],
+            })
+            .collect(),
+        error_figure: "l1_change",
+        title: "steady Keplerian disk: L1 error of surface density after 10 inner orbits",
+    }
+}
