@@ -90,6 +90,9 @@ pub struct Totals {
     pub momentum2: f64,
     /// `∫ E dA` (adiabatic; 0 when isothermal).
     pub energy: f64,
+    /// `∫ Σ Φ dA` in the central point mass's potential `Φ = −G M / r_c` (0 without one);
+    /// `energy + potential_energy` is conserved by the adiabatic scheme.
+    pub potential_energy: f64,
 }
 
 /// The primitive fields of the interior, row-major `[n1][n2]`.
@@ -556,15 +559,17 @@ impl Simulation {
 
     /// Totals of the conserved variables over the interior.
     pub fn totals(&self) -> Totals {
-        let mut sums = [Compensated::default(); 4];
+        let mut sums = [Compensated::default(); 5];
         for i in self.mesh.interior1() {
             let v = self.mesh.volume[i];
+            let phi = self.point_mass.map_or(0.0, |gm| -gm / self.mesh.centre1[i]);
             for j in self.mesh.interior2() {
                 let c = &self.u[self.mesh.index(i, j)];
                 sums[0].add(c.density * v);
                 sums[1].add(c.momentum1 * v);
                 sums[2].add(c.momentum2 * v);
                 sums[3].add(c.energy * v);
+                sums[4].add(c.density * phi * v);
             }
         }
         Totals {
@@ -572,6 +577,7 @@ impl Simulation {
             momentum1: sums[1].value(),
             momentum2: sums[2].value(),
             energy: sums[3].value(),
+            potential_energy: sums[4].value(),
         }
     }
 }

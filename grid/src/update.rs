@@ -11,6 +11,14 @@
 //! `(A₊ − A₋)/V = 1/r_c`) written so that a uniform gas at rest gives exactly zero: the
 //! scheme is well balanced. The angular momentum `Σ r v_φ` has no source in an axisymmetric
 //! potential, so it changes only by boundary fluxes.
+//!
+//! The work of gravity on an adiabatic gas is taken from the face mass fluxes,
+//! `−[A₊ F_Σ,₊ (Φ₊ − Φ) − A₋ F_Σ,₋ (Φ₋ − Φ)]/V`, the discrete form of `−∇·(Σ v Φ) + Φ ∇·(Σ v)`
+//! (e.g. Springel 2010, Mullen, Hanawa & Gammie 2021): the energy gained is then exactly the
+//! potential energy lost by the mass that crossed the faces, so `E + Σ Φ` is conserved to
+//! round-off. The cell-centred `−Σ v_r ∂Φ/∂r` is not consistent with the advected kinetic
+//! energy, and in a cold disk (kinetic / thermal ≈ γ M²/2 ≈ 10³ at Mach 30) the mismatch,
+//! O(Δr²) of the kinetic energy, swamps the thermal energy.
 
 use rayon::prelude::*;
 
@@ -61,6 +69,14 @@ pub fn stage(
             let gravity = sources
                 .point_mass
                 .map_or(0.0, |gm| gm / (mesh.centre1[i] * mesh.centre1[i]));
+            // Potential differences face − centre, for the work done on the mass fluxes.
+            let (dphi_lo, dphi_hi) = sources.point_mass.map_or((0.0, 0.0), |gm| {
+                let centre = -gm / mesh.centre1[i];
+                (
+                    -gm / mesh.face1[i] - centre,
+                    -gm / mesh.face1[i + 1] - centre,
+                )
+            });
             let wrow = &w[i * stride..(i + 1) * stride];
             let mut floors = 0;
             for k in 0..n2 {
@@ -85,7 +101,7 @@ pub fn stage(
                     - a2 * (gu.momentum2 - gl.momentum2) * inv_v;
                 let d_energy = -(a_hi * fu.energy - a_lo * fl.energy) * inv_v
                     - a2 * (gu.energy - gl.energy) * inv_v
-                    - p.density * p.velocity1 * gravity;
+                    - (a_hi * fu.density * dphi_hi - a_lo * fl.density * dphi_lo) * inv_v;
                 let (c, c0) = (&mut row[j], &row0[j]);
                 c.density = a * c0.density + b * (c.density + dt * d_density);
                 c.momentum1 = a * c0.momentum1 + b * (c.momentum1 + dt * d_momentum1);

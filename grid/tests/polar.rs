@@ -161,3 +161,54 @@ fn results_do_not_depend_on_the_thread_count() {
     assert_eq!(t1.to_bits(), t2.to_bits());
     assert!(one == two, "fields differ between 1 and 2 threads");
 }
+
+/// REFERENCES 6.3.2: a pressure-supported disk in a point-mass potential is steady for every
+/// closure — globally isothermal (v_φ² = 1/r + p c²), locally isothermal with constant h/r
+/// (v_φ = v_K (1 + (p − 1) h²)^½) and adiabatic (P = Σ c²/γ). Over 5 inner orbits with the
+/// analytic state held in the ghost cells, the L1 change of Σ is the truncation error: it
+/// must fall at least as N^-1.8 from n_r = 32 to 64 (a second-order scheme; the
+/// `keplerian-convergence` validation problem measures 2.8 for the isothermal disk).
+#[test]
+fn steady_disks_stay_steady_at_second_order_for_every_closure() {
+    let closures = [
+        "kind = \"isothermal\"\nsound_speed = 0.05",
+        "kind = \"locally-isothermal\"\nsound_speed = 0.05\nsound_speed_index = -0.5",
+        "kind = \"adiabatic\"\ngamma = 1.4\nsound_speed = 0.05",
+    ];
+    let fixed = "inner = \"fixed\"\nouter = \"fixed\"";
+    for eos in closures {
+        let error = |n_r: usize| {
+            let mesh = format!("n_r = {n_r}\nn_phi = 4\nspacing = \"log\"\n{fixed}");
+            let s = scene(
+                "kind = \"point-mass\"",
+                DISK,
+                eos,
+                "kind = \"none\"",
+                "osher",
+                &mesh,
+            );
+            let mut sim = Simulation::new(&s).unwrap();
+            let before = sim.fields();
+            sim.run_until(5.0 * std::f64::consts::TAU * 0.4f64.powf(1.5))
+                .unwrap();
+            let after = sim.fields();
+            let m = sim.mesh();
+            let (mut change, mut mass) = (0.0, 0.0);
+            for (k, i) in m.interior1().enumerate() {
+                for j in 0..m.n2 {
+                    let c = k * m.n2 + j;
+                    change += (after.density[c] - before.density[c]).abs() * m.volume[i];
+                    mass += before.density[c] * m.volume[i];
+                }
+            }
+            change / mass
+        };
+        let (coarse, fine) = (error(32), error(64));
+        let order = (coarse / fine).log2();
+        assert!(
+            order >= 1.8,
+            "{eos}: L1 {coarse:e} -> {fine:e}, order {order:.2}"
+        );
+        assert!(fine < 1e-4, "{eos}: L1 {fine:e}");
+    }
+}

@@ -170,7 +170,8 @@ pub fn toro_study(quick: bool) -> Study {
     }
 }
 
-/// `keplerian-convergence`: the steady disk over 10 inner orbits at n_r = 32…256.
+/// `keplerian-convergence`: the steady disk over 10 inner orbits at n_r = 32…256, isothermal
+/// with both fluxes and adiabatic (γ = 1.4, P = Σ c²/γ: Mach 38 at the inner edge) with Osher's.
 ///
 /// The flow is axisymmetric, so the azimuthal fluxes of identical neighbours cancel exactly
 /// and the result does not depend on n_φ except through the time step: n_φ = 4 keeps the
@@ -188,18 +189,26 @@ pub fn keplerian_study(quick: bool) -> Study {
         "run.snapshots=1".into(),
         "output.plots=false".into(),
     ];
-    let variants = ["osher", "hllc"]
-        .iter()
-        .map(|solver| {
-            let mut overrides = base.clone();
-            overrides.push(format!("grid.riemann=\"{solver}\""));
-            Variant {
-                label: format!("{solver}.second"),
-                scene: KEPLERIAN_SCENE,
-                overrides,
-            }
-        })
-        .collect();
+    let variants = [
+        ("osher.second", "osher", false),
+        ("hllc.second", "hllc", false),
+        ("osher.adiabatic", "osher", true),
+    ]
+    .iter()
+    .map(|&(label, solver, adiabatic)| {
+        let mut overrides = base.clone();
+        overrides.push(format!("grid.riemann=\"{solver}\""));
+        if adiabatic {
+            overrides.push("eos.kind=\"adiabatic\"".into());
+            overrides.push("eos.gamma=1.4".into());
+        }
+        Variant {
+            label: label.into(),
+            scene: KEPLERIAN_SCENE,
+            overrides,
+        }
+    })
+    .collect();
     Study {
         variants,
         resolutions: n

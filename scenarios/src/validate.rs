@@ -265,6 +265,12 @@ const PROBLEMS: &[Problem] = &[
                 bound: Bound::AtLeast(1.9),
                 why: "second-order scheme on a smooth steady flow",
             },
+            Target {
+                figure: "osher.adiabatic.convergence_order",
+                pick: Pick::Value,
+                bound: Bound::AtLeast(1.9),
+                why: "second-order scheme on a smooth steady flow (energy equation carried)",
+            },
         ],
     },
     Problem {
