@@ -33,7 +33,9 @@ use crate::setup::initial_primitives;
 use crate::state::{Conserved, Primitive, Thermo};
 use crate::timestep::max_rate;
 use crate::update::{Sources, stage};
-use crate::viscosity::{KinematicViscosity, SoundSpeeds, add_viscous_fluxes, max_viscosity};
+use crate::viscosity::{
+    KinematicViscosity, SoundSpeeds, ViscosityModel, add_viscous_fluxes, max_viscosity,
+};
 
 /// A flux pass: mesh, primitives, γ, sound speeds, walls, output.
 type FluxPass = fn(&Mesh, &[Primitive], f64, &[f64], (bool, bool), &mut [Conserved]);
@@ -115,7 +117,7 @@ pub struct Simulation {
     gamma: f64,
     boundaries: Boundaries,
     point_mass: Option<f64>,
-    viscosity: Option<KinematicViscosity>,
+    viscosity: Option<ViscosityModel>,
     scheme: Scheme,
     flux1: FluxPass,
     flux2: FluxPass,
@@ -228,13 +230,22 @@ impl Simulation {
             }
         };
         let viscosity = match scene.viscosity {
-            Viscosity::Constant { nu } => Some(KinematicViscosity::Constant(nu)),
-            Viscosity::PowerLaw { nu0, index } => Some(KinematicViscosity::PowerLaw { nu0, index }),
-            Viscosity::Alpha { alpha } => Some(KinematicViscosity::Alpha {
-                alpha,
-                gm: point_mass.ok_or_else(|| SetupError {
-                    message: "viscosity.kind = \"alpha\" needs a point-mass gravity".into(),
-                })?,
+            Viscosity::Constant { nu, bulk } => Some(ViscosityModel {
+                shear: KinematicViscosity::Constant(nu),
+                bulk,
+            }),
+            Viscosity::PowerLaw { nu0, index, bulk } => Some(ViscosityModel {
+                shear: KinematicViscosity::PowerLaw { nu0, index },
+                bulk,
+            }),
+            Viscosity::Alpha { alpha, bulk } => Some(ViscosityModel {
+                shear: KinematicViscosity::Alpha {
+                    alpha,
+                    gm: point_mass.ok_or_else(|| SetupError {
+                        message: "viscosity.kind = \"alpha\" needs a point-mass gravity".into(),
+                    })?,
+                },
+                bulk,
             }),
             Viscosity::None {} => None,
             Viscosity::SphLinear { .. } | Viscosity::Monaghan { .. } => {
@@ -266,7 +277,7 @@ impl Simulation {
         gamma: f64,
         boundaries: Boundaries,
         point_mass: Option<f64>,
-        viscosity: Option<KinematicViscosity>,
+        viscosity: Option<ViscosityModel>,
         scheme: Scheme,
         w: Vec<Primitive>,
     ) -> Result<Self, SetupError> {
@@ -503,17 +514,18 @@ impl Simulation {
             Thermo::Adiabatic { .. } => &[],
         };
         let gamma = self.thermo.is_adiabatic().then_some(self.gamma);
-        let nu_max = self.viscosity.as_ref().map_or(0.0, |nu| {
-            max_viscosity(
-                &self.mesh,
-                &self.w,
-                nu,
-                SoundSpeeds {
-                    gamma,
-                    face: &[],
-                    cell,
-                },
-            )
+        let nu_max = self.viscosity.as_ref().map_or(0.0, |model| {
+            model.stiffness()
+                * max_viscosity(
+                    &self.mesh,
+                    &self.w,
+                    &model.shear,
+                    SoundSpeeds {
+                        gamma,
+                        face: &[],
+                        cell,
+                    },
+                )
         });
         max_rate(&self.mesh, &self.w, gamma, cell, nu_max).map_err(|(cell, what)| {
             let (x, y) = self

@@ -8,6 +8,10 @@
 //! - `τ_rφ = Σ ν (r ∂(v_φ/r)/∂r + (1/r) ∂v_r/∂φ)`
 //! - `∇·v = (1/r) ∂(r v_r)/∂r + (1/r) ∂v_φ/∂φ`
 //!
+//! A bulk viscosity `ζ_b = b ν` adds `b Σ ν (∇·v)` to `τ_rr` and `τ_φφ` (scene key
+//! `viscosity.bulk`; 0 for the Navier–Stokes fluid, 5/3 for the operator
+//! `ν [∇²v + 2∇(∇·v)]` of Murray's (1996) SPH linear viscosity).
+//!
 //! It enters as fluxes: `−τ_rr`, `−r τ_rφ` (angular momentum) and `−(v·τ)_r` (energy)
 //! through radial faces, `−τ_rφ`, `−r τ_φφ` and `−(v·τ)_φ` through azimuthal faces, plus
 //! the `−τ_φφ/r` part of the radial geometric source. The angular momentum therefore
@@ -43,6 +47,23 @@ pub enum KinematicViscosity {
         /// `G M` of the central star.
         gm: f64,
     },
+}
+
+/// The viscosity of a run: the shear law and the bulk-to-shear ratio `b`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ViscosityModel {
+    /// The kinematic shear viscosity ν(r).
+    pub shear: KinematicViscosity,
+    /// `ζ_b / ν`.
+    pub bulk: f64,
+}
+
+impl ViscosityModel {
+    /// The factor by which the stiffest stress component, `τ_rr = (4/3 + b) Σ ν ∂v_r/∂r + …`,
+    /// exceeds the Navier–Stokes `(4/3) Σ ν ∂v_r/∂r`, for the explicit time-step limit.
+    pub fn stiffness(&self) -> f64 {
+        1.0 + 0.75 * self.bulk
+    }
 }
 
 impl KinematicViscosity {
@@ -83,7 +104,7 @@ impl SoundSpeeds<'_> {
 pub fn add_viscous_fluxes(
     mesh: &Mesh,
     w: &[Primitive],
-    nu: &KinematicViscosity,
+    model: &ViscosityModel,
     sound: SoundSpeeds<'_>,
     torque_free: (bool, bool),
     flux1: &mut [Conserved],
@@ -91,6 +112,7 @@ pub fn add_viscous_fluxes(
     tau_phiphi: &mut [f64],
 ) {
     let (g1, g2, n1, n2, stride) = (mesh.g1, mesh.g2, mesh.n1, mesh.n2, mesh.stride());
+    let (nu, bulk) = (&model.shear, model.bulk);
     let azimuthal = g2 > 0;
     let dphi2 = 2.0 * mesh.delta2;
     let rc = &mesh.centre1;
@@ -127,7 +149,7 @@ pub fn add_viscous_fluxes(
             );
             let mu = density * nu.at(rf, c2);
             let div = dvr_dr + (vr_f + dvphi_dphi) / rf;
-            let tau_rr = 2.0 * mu * (dvr_dr - div / 3.0);
+            let tau_rr = 2.0 * mu * (dvr_dr - div / 3.0) + bulk * mu * div;
             let tau_rphi = if torque {
                 mu * (rf * domega_dr + dvr_dphi / rf)
             } else {
@@ -168,7 +190,7 @@ pub fn add_viscous_fluxes(
                     );
                     let mu = density * nu.at(r, c2);
                     let div = dvr_dr + (vr_f + dvphi_dphi) / r;
-                    let tau_pp = 2.0 * mu * ((dvphi_dphi + vr_f) / r - div / 3.0);
+                    let tau_pp = 2.0 * mu * ((dvphi_dphi + vr_f) / r - div / 3.0) + bulk * mu * div;
                     let tau_rphi = mu * (r * domega_dr + dvr_dphi / r);
                     o.momentum1 -= tau_rphi;
                     o.momentum2 -= r * tau_pp;
@@ -195,7 +217,7 @@ pub fn add_viscous_fluxes(
                 );
                 let mu = p.density * nu.at(r, c2);
                 let div = dvr_dr + (p.velocity1 + dvphi_dphi) / r;
-                out[j] = 2.0 * mu * ((dvphi_dphi + p.velocity1) / r - div / 3.0);
+                out[j] = 2.0 * mu * ((dvphi_dphi + p.velocity1) / r - div / 3.0) + bulk * mu * div;
             }
         });
 }

@@ -18,11 +18,13 @@ pub const KEPLERIAN_SCENE: &str = include_str!("../keplerian-disk.toml");
 /// The viscous ring on the grid.
 pub const RING_GRID_SCENE: &str = include_str!("../ring-spreading-grid.toml");
 
-/// The seed scene's ring widened to l = 0.1, where the viscous time across the ring,
-/// l²/ν = 40, is long against the orbital period (4.9 at r0) and the thin-disk (LBP) equation
-/// holds: the mesh r ∈ [0.2, 1.8] with Δr = l/40, run to τ = 12 ν t / r0² = 0.083.
+/// The seed scene's ring widened to l = 0.1 for a Navier–Stokes fluid (no bulk viscosity),
+/// where the viscous time across the ring, l²/ν = 40, is long against the orbital period (4.9
+/// at r0) and the thin-disk (LBP) equation holds: the mesh r ∈ [0.2, 1.8] with Δr = l/40, run
+/// to τ = 12 ν t / r0² = 0.083.
 pub const WIDE_RING: &[&str] = &[
     "name=\"ring-spreading-grid-wide\"",
+    "viscosity.bulk=0.0",
     "disk.width=0.1",
     "grid.mesh.r_in=0.2",
     "grid.mesh.r_out=1.8",

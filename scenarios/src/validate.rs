@@ -321,11 +321,11 @@ const PROBLEMS: &[Problem] = &[
     },
     Problem {
         name: "ring-spreading-grid",
-        about: "a viscous ring in the thin-disk regime (l = 0.1: l^2/nu = 40 >> 1/Omega) on the grid",
+        about: "the seed's ring on the grid, with the SPH linear term's operator nu [lap v + 2 grad div v]",
         kind: Kind::Single {
             scene: grid_validation::RING_GRID_SCENE,
-            overrides: grid_validation::WIDE_RING,
-            quick: &["run.t_end=10.0", "run.snapshots=2"],
+            overrides: &[],
+            quick: &[],
         },
         targets: &[
             Target {
@@ -343,11 +343,11 @@ const PROBLEMS: &[Problem] = &[
         ],
     },
     Problem {
-        name: "ring-spreading-grid-seed",
-        about: "the seed's ring (l = 0.025) with explicit viscosity: full Navier-Stokes, not LBP",
+        name: "ring-spreading-grid-ns",
+        about: "the seed's ring for a Navier-Stokes fluid (no bulk viscosity): faster than LBP",
         kind: Kind::Single {
             scene: grid_validation::RING_GRID_SCENE,
-            overrides: &[],
+            overrides: &["name=ring-spreading-grid-ns", "viscosity.bulk=0.0"],
             quick: &[],
         },
         targets: &[
@@ -361,7 +361,30 @@ const PROBLEMS: &[Problem] = &[
                 figure: "nu_ratio",
                 pick: Pick::Value,
                 bound: Bound::Outside(0.9, 1.1),
-                why: "l^2/nu = 2.5 < 2 pi/Omega = 4.9: the ring is not quasi-static; the thin-disk peak is 0.384 at t = 1.2",
+                why: "l^2/nu = 2.5 < 2 pi/Omega = 4.9: the drift overshoots; the thin-disk peak is 0.384 at t = 1.2",
+            },
+        ],
+    },
+    Problem {
+        name: "ring-spreading-grid-wide",
+        about: "a Navier-Stokes ring in the thin-disk regime (l = 0.1: l^2/nu = 40 >> 1/Omega)",
+        kind: Kind::Single {
+            scene: grid_validation::RING_GRID_SCENE,
+            overrides: grid_validation::WIDE_RING,
+            quick: &["run.t_end=10.0", "run.snapshots=2"],
+        },
+        targets: &[
+            Target {
+                figure: "nu_ratio",
+                pick: Pick::Value,
+                bound: Bound::Within(0.98, 1.02),
+                why: "the shear nu alone recovered within 2% where LBP holds",
+            },
+            Target {
+                figure: "l1_error",
+                pick: Pick::Max,
+                bound: Bound::AtMost(0.02),
+                why: "profile within 2% of the LBP solution in L1 at every snapshot",
             },
         ],
     },

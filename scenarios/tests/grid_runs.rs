@@ -83,7 +83,8 @@ fn quick_grid_validation_passes() {
             "well-balanced",
             "conservation",
             "ring-spreading-grid",
-            "ring-spreading-grid-seed",
+            "ring-spreading-grid-ns",
+            "ring-spreading-grid-wide",
         ],
     );
     let text = stdout(&out);

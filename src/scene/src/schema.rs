@@ -198,6 +198,12 @@ pub enum Viscosity {
     Constant {
         /// `ν` (> 0), code units.
         nu: f64,
+        /// Bulk viscosity in units of the shear viscosity: the stress gains
+        /// `bulk · Σ ν (∇·v) δ_ij` (default 0, a Navier–Stokes fluid with no bulk
+        /// viscosity). `5/3` gives the operator `ν [∇²v + 2 ∇(∇·v)]` of the seed's SPH linear
+        /// term (Murray 1996), for comparing the two methods on the same equations.
+        #[serde(default)]
+        bulk: f64,
     },
     /// `ν = ν₀ r^index` (grid solver).
     PowerLaw {
@@ -205,11 +211,23 @@ pub enum Viscosity {
         nu0: f64,
         /// Power-law index.
         index: f64,
+        /// Bulk viscosity in units of the shear viscosity: the stress gains
+        /// `bulk · Σ ν (∇·v) δ_ij` (default 0, a Navier–Stokes fluid with no bulk
+        /// viscosity). `5/3` gives the operator `ν [∇²v + 2 ∇(∇·v)]` of the seed's SPH linear
+        /// term (Murray 1996), for comparing the two methods on the same equations.
+        #[serde(default)]
+        bulk: f64,
     },
     /// Shakura & Sunyaev (1973): `ν = α c² / Ω_K` (grid solver, point-mass gravity).
     Alpha {
         /// `α` (> 0).
         alpha: f64,
+        /// Bulk viscosity in units of the shear viscosity: the stress gains
+        /// `bulk · Σ ν (∇·v) δ_ij` (default 0, a Navier–Stokes fluid with no bulk
+        /// viscosity). `5/3` gives the operator `ν [∇²v + 2 ∇(∇·v)]` of the seed's SPH linear
+        /// term (Murray 1996), for comparing the two methods on the same equations.
+        #[serde(default)]
+        bulk: f64,
     },
     /// No viscosity.
     None {},
@@ -319,7 +337,7 @@ impl Scene {
                 let sph = self.sph.as_ref()?;
                 Some(zeta * self.eos.sound_speed? * sph.h / 8.0)
             }
-            Viscosity::Constant { nu } => Some(nu),
+            Viscosity::Constant { nu, .. } => Some(nu),
             Viscosity::PowerLaw { .. } | Viscosity::Alpha { .. } | Viscosity::None {} => None,
         }
     }

@@ -256,12 +256,17 @@ impl Scene {
                 c.within("viscosity.beta", beta, 0.0, true, 1e3, "in [0, 1000]");
                 c.within("viscosity.eta", eta, 0.0, false, 1.0, "in (0, 1]");
             }
-            Viscosity::Constant { nu } => c.positive("viscosity.nu", nu),
-            Viscosity::PowerLaw { nu0, index } => {
+            Viscosity::Constant { nu, bulk } => {
+                c.positive("viscosity.nu", nu);
+                c.within("viscosity.bulk", bulk, 0.0, true, 10.0, "in [0, 10]");
+            }
+            Viscosity::PowerLaw { nu0, index, bulk } => {
                 c.positive("viscosity.nu0", nu0);
                 c.within("viscosity.index", index, -4.0, true, 4.0, "in [-4, 4]");
+                c.within("viscosity.bulk", bulk, 0.0, true, 10.0, "in [0, 10]");
             }
-            Viscosity::Alpha { alpha } => {
+            Viscosity::Alpha { alpha, bulk } => {
+                c.within("viscosity.bulk", bulk, 0.0, true, 10.0, "in [0, 10]");
                 c.within("viscosity.alpha", alpha, 0.0, false, 10.0, "in (0, 10]");
                 c.require(
                     matches!(self.gravity, Gravity::PointMass { .. }),
