@@ -447,18 +447,24 @@ impl Simulation {
                 &mut self.tau_phiphi,
             );
         }
-        self.floors += stage(
+        let sources = Sources {
+            point_mass: self.point_mass,
+            tau_phiphi: self.viscosity.map(|_| &self.tau_phiphi[..]),
+            gamma: self.thermo.is_adiabatic().then_some(self.gamma),
+        };
+        let update = if self.thermo.is_adiabatic() {
+            stage::<true>
+        } else {
+            stage::<false>
+        };
+        self.floors += update(
             &self.mesh,
             &mut self.u,
             &self.u0,
             &self.w,
             &self.face1,
             &self.face2,
-            Sources {
-                point_mass: self.point_mass,
-                tau_phiphi: self.viscosity.map(|_| &self.tau_phiphi[..]),
-                gamma: self.thermo.is_adiabatic().then_some(self.gamma),
-            },
+            sources,
             dt,
             a,
             self.scheme.density_floor,

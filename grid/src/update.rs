@@ -36,11 +36,12 @@ pub struct Sources<'a> {
     pub gamma: Option<f64>,
 }
 
-/// One Runge–Kutta stage: `U ← a U₀ + (1 − a)(U + dt L(U))`. Returns how many cells the
+/// One Runge–Kutta stage: `U ← a U₀ + (1 − a)(U + dt L(U))`; the energy only when
+/// `ADIABATIC`. Returns how many cells the
 /// density floor raised. A floored cell keeps the velocity and temperature it had at the start
 /// of the stage.
 #[allow(clippy::too_many_arguments)]
-pub fn stage(
+pub fn stage<const ADIABATIC: bool>(
     mesh: &Mesh,
     u: &mut [Conserved],
     u0: &[Conserved],
@@ -99,14 +100,16 @@ pub fn stage(
                     - p.density * gravity;
                 let d_momentum2 = -(a_hi * fu.momentum2 - a_lo * fl.momentum2) * inv_v
                     - a2 * (gu.momentum2 - gl.momentum2) * inv_v;
-                let d_energy = -(a_hi * fu.energy - a_lo * fl.energy) * inv_v
-                    - a2 * (gu.energy - gl.energy) * inv_v
-                    - (a_hi * fu.density * dphi_hi - a_lo * fl.density * dphi_lo) * inv_v;
                 let (c, c0) = (&mut row[j], &row0[j]);
                 c.density = a * c0.density + b * (c.density + dt * d_density);
                 c.momentum1 = a * c0.momentum1 + b * (c.momentum1 + dt * d_momentum1);
                 c.momentum2 = a * c0.momentum2 + b * (c.momentum2 + dt * d_momentum2);
-                c.energy = a * c0.energy + b * (c.energy + dt * d_energy);
+                if ADIABATIC {
+                    let d_energy = -(a_hi * fu.energy - a_lo * fl.energy) * inv_v
+                        - a2 * (gu.energy - gl.energy) * inv_v
+                        - (a_hi * fu.density * dphi_hi - a_lo * fl.density * dphi_lo) * inv_v;
+                    c.energy = a * c0.energy + b * (c.energy + dt * d_energy);
+                }
                 if c.density < density_floor {
                     // A floor cell that dipped below the floor by round-off is not a hit.
                     let hit = c.density < density_floor * (1.0 - 1e-9);

@@ -1,5 +1,7 @@
 //! `roche info`: what is in a run directory or a NetCDF file, in words.
 
+use std::fmt::Write as _;
+use std::io::Write as _;
 use std::path::Path;
 use std::process::ExitCode;
 
@@ -9,19 +11,31 @@ use crate::Failure;
 
 /// Prints a description of a run directory (scene, snapshots, series, headline figures,
 /// plots) or of one `.nc` file (dimensions, variables with units and ranges, attributes).
+/// A reader that closes the pipe early (`roche info RUN | head`) ends the output quietly.
 pub fn info_command(path: &Path) -> Result<ExitCode, Failure> {
-    let user = |e: roche_io::IoError| Failure::User(e.to_string());
-    if path.is_file() {
-        print!("{}", describe(path).map_err(user)?);
-        return Ok(ExitCode::SUCCESS);
+    let text = if path.is_file() {
+        describe(path).map_err(|e| Failure::User(e.to_string()))?
+    } else {
+        describe_run(path)?
+    };
+    match std::io::stdout().lock().write_all(text.as_bytes()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Failure::User(format!(
+            "cannot write to standard output: {e}"
+        ))),
+        _ => Ok(ExitCode::SUCCESS),
     }
+}
+
+/// The description of a run directory.
+fn describe_run(path: &Path) -> Result<String, Failure> {
+    let mut out = String::new();
     if !path.is_dir() {
         return Err(Failure::User(format!(
             "{}: no such run directory or file",
             path.display()
         )));
     }
-    println!("run directory {}", path.display());
+    let _ = writeln!(out, "run directory {}", path.display());
     let scene = path.join("scene.toml");
     match std::fs::read_to_string(&scene) {
         Ok(text) => {
@@ -33,9 +47,14 @@ pub fn info_command(path: &Path) -> Result<ExitCode, Failure> {
                     })
                     .unwrap_or_default()
             };
-            println!("  scene: {} ({})", field("name"), field("description"));
+            let _ = writeln!(out, "  scene: {} ({})", field("name"), field("description"));
         }
-        Err(_) => println!("  no scene.toml: this does not look like a roche run directory"),
+        Err(_) => {
+            let _ = writeln!(
+                out,
+                "  no scene.toml: this does not look like a roche run directory"
+            );
+        }
     }
     let mut snaps: Vec<String> = std::fs::read_dir(path)
         .map_err(|e| Failure::User(format!("{}: cannot list: {e}", path.display())))?
@@ -49,25 +68,37 @@ pub fn info_command(path: &Path) -> Result<ExitCode, Failure> {
         .filter(|n| n.starts_with("snap-") && n.ends_with(".nc"))
         .collect();
     match (nc.first(), nc.last()) {
-        (Some(a), Some(b)) => println!("  {} snapshots: {a} … {b}", nc.len()),
-        _ => println!("  no snapshots"),
+        (Some(a), Some(b)) => {
+            let _ = writeln!(out, "  {} snapshots: {a} … {b}", nc.len());
+        }
+        _ => {
+            let _ = writeln!(out, "  no snapshots");
+        }
     }
     if let Ok(series) = Series::read(&path.join("series.nc")) {
         if let (Some(t0), Some(t1)) = (series.time.first(), series.time.last()) {
-            println!(
+            let _ = writeln!(
+                out,
                 "  series.nc: {} samples of mass, momentum, angular momentum and dissipation rate, t = {t0} … {t1}",
                 series.time.len()
             );
         }
     }
     if let Ok(summary) = read_summary(&path.join("summary.json")) {
-        println!("  summary.json:");
+        let _ = writeln!(out, "  summary.json:");
         for f in &summary.entries {
-            println!("    {:<30} {} {}", f.name, format_value(&f.value), f.units);
+            let _ = writeln!(
+                out,
+                "    {:<30} {} {}",
+                f.name,
+                format_value(&f.value),
+                f.units
+            );
         }
     }
     if !pngs.is_empty() {
-        println!(
+        let _ = writeln!(
+            out,
             "  plots: {}",
             pngs.iter()
                 .map(|s| s.as_str())
@@ -75,7 +106,7 @@ pub fn info_command(path: &Path) -> Result<ExitCode, Failure> {
                 .join(", ")
         );
     }
-    Ok(ExitCode::SUCCESS)
+    Ok(out)
 }
 
 /// A figure's value for a terminal: numbers to 6 significant figures.
