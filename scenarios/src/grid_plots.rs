@@ -10,56 +10,14 @@
 use std::f64::consts::TAU;
 use std::ops::Range;
 use std::path::Path;
-use std::sync::Once;
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use plotters::style::{FontStyle, register_font};
 use roche_io::IoError;
 
-static FONT: Once = Once::new();
-
-fn ensure_font() {
-    FONT.call_once(|| {
-        // The font is compiled in; a failure here would be a corrupt build, and plotters
-        // then draws without text rather than failing.
-        let _ = register_font(
-            "sans-serif",
-            FontStyle::Normal,
-            include_bytes!("../assets/DejaVuSans.ttf"),
-        );
-    });
-}
+use crate::plots::{colour, png};
 
 type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
-
-/// Draws into a PNG at `path` (atomically); `draw` gets the root drawing area.
-fn png(
-    path: &Path,
-    size: (u32, u32),
-    draw: impl FnOnce(&Area<'_>) -> Result<(), String>,
-) -> Result<(), IoError> {
-    ensure_font();
-    roche_io::write_atomic(path, |tmp| {
-        let root = BitMapBackend::new(tmp, size).into_drawing_area();
-        root.fill(&WHITE)
-            .map_err(|e| IoError::new(tmp, e.to_string()))?;
-        draw(&root).map_err(|e| IoError::new(tmp, format!("cannot draw the plot: {e}")))?;
-        root.present()
-            .map_err(|e| IoError::new(tmp, format!("cannot write the PNG: {e}")))
-    })
-}
-
-/// The house ramp for curves: dark blue (first) to orange-red (last) of `n`.
-fn colour(i: usize, n: usize) -> RGBColor {
-    let t = if n > 1 {
-        i as f64 / (n - 1) as f64
-    } else {
-        0.0
-    };
-    let lerp = |a: f64, b: f64| (a + (b - a) * t).round() as u8;
-    RGBColor(lerp(20.0, 230.0), lerp(60.0, 80.0), lerp(160.0, 30.0))
-}
 
 /// Matplotlib's viridis sampled at t = 0, 0.1, …, 1.
 const VIRIDIS: [(u8, u8, u8); 11] = [
@@ -745,7 +703,7 @@ mod tests {
         let (w, h) = MAP_SIZE;
         let mut buf = vec![0u8; (w * h * 3) as usize];
         let (xs, ys) = {
-            ensure_font();
+            crate::plots::ensure_font();
             let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
             root.fill(&WHITE).unwrap();
             let px = draw_polar_map(&root, "quadrant", &faces, 4, &density).unwrap();

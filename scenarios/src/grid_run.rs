@@ -6,7 +6,7 @@
 //! viscous ring.
 
 use std::path::Path;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use roche_grid::riemann::FaceState;
 use roche_grid::riemann::exact::sample_adiabatic;
@@ -20,7 +20,8 @@ use crate::Failure;
 use crate::grid_plots::{self, Panel};
 use crate::plots;
 use crate::ring_analysis::{self, RingProfiles};
-use crate::run::{RunOutcome, SERIES_SAMPLES, prepare_dir, progress_bar};
+use crate::run::{RunOutcome, prepare_dir};
+use crate::run_loop::{SeriesFile, Stepper, run_loop};
 
 /// Runs a validated grid scene into `dir`.
 pub fn run_grid_scene(
@@ -43,80 +44,38 @@ pub fn run_grid_scene(
             AttrValue::Text(scene.description.clone()),
         ),
     ];
-    let n_snap = scene.run.snapshots;
-    let n_samples = SERIES_SAMPLES.div_ceil(n_snap) * n_snap;
-    let t_end = scene.run.t_end;
-
     let mut series = Series::default();
-    let initial = sim.fields();
-    let mut ring_profiles = vec![azimuthal_average(sim.mesh(), &initial.density)];
-    let mut times = vec![0.0];
-    record(&sim, &mut series);
-    write_snapshot(&sim, &initial, dir, 0, &meta, format)?;
-
-    let bar = progress_bar(progress, t_end);
+    let mut initial: Option<Fields> = None;
+    let mut last: Option<Fields> = None;
+    let mut ring_profiles = Vec::new();
+    let mut times = Vec::new();
     let started = Instant::now();
-    let mut last_draw = Instant::now();
-    let mut next_sample = 1;
-    let mut last = initial.clone();
-    for k in 1..=n_snap {
-        let t = t_end * k as f64 / n_snap as f64;
-        while sim.time() < t {
-            let step = sim.step_towards(t).and_then(|r| {
-                if sim.steps() > scene.run.max_steps {
-                    Err(roche_grid::NumericalFailure {
-                        time: sim.time(),
-                        step: sim.steps(),
-                        what: format!(
-                            "run.max_steps = {} exceeded (dt = {:.3e})",
-                            scene.run.max_steps, r.dt
-                        ),
-                        cell: None,
-                    })
-                } else {
-                    Ok(r)
-                }
-            });
-            if let Err(e) = step {
-                bar.abandon();
-                series
-                    .write(&dir.join("series.nc"), &meta, format)
-                    .map_err(io)?;
-                return Err(Failure::Numerical(format!(
-                    "{e}; the last good snapshot is {}",
-                    dir.join(snapshot_file_name(k - 1)).display()
-                )));
+    let wall = run_loop(
+        &mut sim,
+        scene,
+        &SeriesFile {
+            dir,
+            meta: &meta,
+            format,
+        },
+        progress,
+        &mut series,
+        &mut |sim, series| record(sim, series),
+        &mut |sim, k| {
+            let fields = sim.fields();
+            ring_profiles.push(azimuthal_average(sim.mesh(), &fields.density));
+            times.push(sim.time());
+            write_snapshot(sim, &fields, dir, k, &meta, format)?;
+            if k == 0 {
+                initial = Some(fields.clone());
             }
-            let sample_time = t_end * next_sample as f64 / n_samples as f64;
-            if sim.time() >= sample_time && sim.time() < t {
-                record(&sim, &mut series);
-                while t_end * next_sample as f64 / n_samples as f64 <= sim.time() {
-                    next_sample += 1;
-                }
-            }
-            if last_draw.elapsed() > Duration::from_millis(200) {
-                last_draw = Instant::now();
-                let rate = sim.steps() as f64 / started.elapsed().as_secs_f64();
-                bar.set_position((sim.time() / t_end * 1000.0) as u64);
-                bar.set_message(format!(
-                    "t = {:.3}/{t_end} · {} steps · {rate:.0} steps/s",
-                    sim.time(),
-                    sim.steps()
-                ));
-            }
-        }
-        record(&sim, &mut series);
-        next_sample = k * n_samples / n_snap + 1;
-        last = sim.fields();
-        ring_profiles.push(azimuthal_average(sim.mesh(), &last.density));
-        times.push(sim.time());
-        write_snapshot(&sim, &last, dir, k, &meta, format)?;
-        series
-            .write(&dir.join("series.nc"), &meta, format)
-            .map_err(io)?;
-    }
-    bar.finish_and_clear();
-    let wall = started.elapsed().as_secs_f64();
+            last = Some(fields);
+            Ok(())
+        },
+    )?;
+    let (Some(initial), Some(last)) = (initial, last) else {
+        return Err(Failure::Numerical("the run wrote no snapshot".into()));
+    };
 
     let mesh = sim.mesh();
     let mut summary = Summary::new();
@@ -263,6 +222,20 @@ pub fn run_grid_scene(
         dir: dir.to_path_buf(),
         summary,
     })
+}
+
+impl Stepper for Simulation {
+    fn time(&self) -> f64 {
+        Simulation::time(self)
+    }
+    fn steps(&self) -> u64 {
+        Simulation::steps(self)
+    }
+    fn step_towards(&mut self, t_stop: f64) -> Result<f64, String> {
+        Simulation::step_towards(self, t_stop)
+            .map(|r| r.dt)
+            .map_err(|e| e.to_string())
+    }
 }
 
 /// The exact solution of a shock-tube scene at time `t`, at the cell centres.

@@ -11,6 +11,7 @@ mod info;
 mod plots;
 mod ring_analysis;
 mod run;
+mod run_loop;
 mod study;
 mod validate;
 

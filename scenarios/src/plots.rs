@@ -13,7 +13,8 @@ use crate::ring_analysis::{RingAnalysis, RingSnapshot};
 
 static FONT: Once = Once::new();
 
-fn ensure_font() {
+/// Registers the bundled DejaVu Sans as "sans-serif", once per process.
+pub(crate) fn ensure_font() {
     FONT.call_once(|| {
         // The font is compiled in; a failure here would be a corrupt build, and plotters
         // then draws without text rather than failing.
@@ -26,7 +27,7 @@ fn ensure_font() {
 }
 
 /// Draws into a PNG at `path` (atomically); `draw` gets the root drawing area.
-fn png(
+pub(crate) fn png(
     path: &Path,
     size: (u32, u32),
     draw: impl FnOnce(&DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>) -> Result<(), String>,
@@ -42,7 +43,8 @@ fn png(
     })
 }
 
-fn colour(i: usize, n: usize) -> RGBColor {
+/// The house ramp for curves: dark blue (first) to orange-red (last) of `n`.
+pub(crate) fn colour(i: usize, n: usize) -> RGBColor {
     // A perceptually ordered ramp from dark blue to orange-red.
     let t = if n > 1 {
         i as f64 / (n - 1) as f64

@@ -2,9 +2,8 @@
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
-use indicatif::{ProgressBar, ProgressStyle};
 use roche_diagnostics::conserved::{angular_momentum, linear_momentum, total_mass};
 use roche_io::{AttrValue, Format, ParticleSnapshot, Series, Summary, snapshot_file_name};
 use roche_scene::{NetcdfFormat, Scene};
@@ -13,10 +12,7 @@ use roche_sph::Simulation;
 use crate::Failure;
 use crate::plots;
 use crate::ring_analysis::{self, RingSnapshot};
-
-/// Samples of the time series per run, at least (rounded up to a multiple of the snapshots);
-/// each is taken at the end of the first step past its time.
-pub(crate) const SERIES_SAMPLES: usize = 200;
+use crate::run_loop::{SeriesFile, Stepper, run_loop};
 
 /// What a finished run leaves behind.
 pub struct RunOutcome {
@@ -89,80 +85,27 @@ pub fn run_scene(
         ),
     ];
     let n_snap = scene.run.snapshots;
-    // The series is sampled at the end of the first step past each sample time (so sampling
-    // never shortens a step), and at every snapshot.
-    let n_samples = SERIES_SAMPLES.div_ceil(n_snap) * n_snap;
-    let t_end = scene.run.t_end;
-
     let mut series = Series::default();
-    let mut impulses: Vec<[f64; 2]> = Vec::with_capacity(n_samples + 1);
+    let mut impulses: Vec<[f64; 2]> = Vec::new();
     let mut ring_snaps = Vec::with_capacity(n_snap + 1);
     let p0 = sim.particles();
     let momentum_scale: f64 = (0..p0.len())
         .map(|i| p0.mass[i] * p0.vx[i].hypot(p0.vy[i]))
         .sum();
-    record(&sim, &mut series, &mut impulses);
-    write_snapshot(&sim, dir, 0, &meta, format, &mut ring_snaps)?;
-
-    let bar = progress_bar(progress, t_end);
     let started = Instant::now();
-    let mut last_draw = Instant::now();
-    let mut next_sample = 1;
-    for k in 1..=n_snap {
-        let t = t_end * k as f64 / n_snap as f64;
-        while sim.time() < t {
-            let step = sim.step_towards(t).and_then(|r| {
-                if sim.steps() > scene.run.max_steps {
-                    Err(roche_sph::NumericalFailure {
-                        time: sim.time(),
-                        step: sim.steps(),
-                        what: format!(
-                            "run.max_steps = {} exceeded (dt = {:.3e})",
-                            scene.run.max_steps, r.dt
-                        ),
-                        particle: None,
-                    })
-                } else {
-                    Ok(r)
-                }
-            });
-            if let Err(e) = step {
-                bar.abandon();
-                series
-                    .write(&dir.join("series.nc"), &meta, format)
-                    .map_err(io)?;
-                return Err(Failure::Numerical(format!(
-                    "{e}; the last good snapshot is {}",
-                    dir.join(snapshot_file_name(k - 1)).display()
-                )));
-            }
-            let sample_time = t_end * next_sample as f64 / n_samples as f64;
-            if sim.time() >= sample_time && sim.time() < t {
-                record(&sim, &mut series, &mut impulses);
-                while t_end * next_sample as f64 / n_samples as f64 <= sim.time() {
-                    next_sample += 1;
-                }
-            }
-            if last_draw.elapsed() > Duration::from_millis(200) {
-                last_draw = Instant::now();
-                let rate = sim.steps() as f64 / started.elapsed().as_secs_f64();
-                bar.set_position((sim.time() / t_end * 1000.0) as u64);
-                bar.set_message(format!(
-                    "t = {:.3}/{t_end} · {} steps · {rate:.0} steps/s",
-                    sim.time(),
-                    sim.steps()
-                ));
-            }
-        }
-        record(&sim, &mut series, &mut impulses);
-        next_sample = k * n_samples / n_snap + 1;
-        write_snapshot(&sim, dir, k, &meta, format, &mut ring_snaps)?;
-        series
-            .write(&dir.join("series.nc"), &meta, format)
-            .map_err(io)?;
-    }
-    bar.finish_and_clear();
-    let wall = started.elapsed().as_secs_f64();
+    let wall = run_loop(
+        &mut sim,
+        scene,
+        &SeriesFile {
+            dir,
+            meta: &meta,
+            format,
+        },
+        progress,
+        &mut series,
+        &mut |sim, series| record(sim, series, &mut impulses),
+        &mut |sim, k| write_snapshot(sim, dir, k, &meta, format, &mut ring_snaps),
+    )?;
 
     let mut summary = Summary::new();
     summary.push("scene", scene.name.as_str(), "", "scene name");
@@ -224,6 +167,20 @@ pub fn run_scene(
         dir: dir.to_path_buf(),
         summary,
     })
+}
+
+impl Stepper for Simulation {
+    fn time(&self) -> f64 {
+        Simulation::time(self)
+    }
+    fn steps(&self) -> u64 {
+        Simulation::steps(self)
+    }
+    fn step_towards(&mut self, t_stop: f64) -> Result<f64, String> {
+        Simulation::step_towards(self, t_stop)
+            .map(|r| r.dt)
+            .map_err(|e| e.to_string())
+    }
 }
 
 /// Creates the run directory and removes a previous run's files from it (only the kinds of
@@ -335,17 +292,4 @@ fn conservation_figures(
         "1",
         "max |M(t) - M(0)| / M(0) over the run",
     );
-}
-
-pub(crate) fn progress_bar(show: bool, t_end: f64) -> ProgressBar {
-    if !show {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::new(1000);
-    bar.set_style(
-        ProgressStyle::with_template("[{elapsed_precise}] {wide_bar} {msg} · ETA {eta}")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
-    bar.set_message(format!("t = 0/{t_end}"));
-    bar
 }

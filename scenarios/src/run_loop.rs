@@ -1,0 +1,130 @@
+//! The time loop every solver's run shares: snapshots at `k · t_end / N`, the time series
+//! sampled at the end of the first step past each of ~[`SERIES_SAMPLES`] times (so sampling
+//! never shortens a step) and at every snapshot, the `run.max_steps` guard, the progress bar,
+//! and, on a numerical failure, a series written up to the failure and the name of the last
+//! good snapshot.
+
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+use indicatif::{ProgressBar, ProgressStyle};
+use roche_io::{AttrValue, Format, Series, snapshot_file_name};
+use roche_scene::Scene;
+
+use crate::Failure;
+
+/// Samples of the time series per run, at least (rounded up to a multiple of the snapshots).
+const SERIES_SAMPLES: usize = 200;
+
+/// What the loop needs from a solver.
+pub(crate) trait Stepper {
+    /// Simulation time.
+    fn time(&self) -> f64;
+    /// Steps taken.
+    fn steps(&self) -> u64;
+    /// One step of at most `t_stop − time`: the step taken, or what went wrong (where and
+    /// when).
+    fn step_towards(&mut self, t_stop: f64) -> Result<f64, String>;
+}
+
+/// Where the loop writes `series.nc`.
+pub(crate) struct SeriesFile<'a> {
+    /// The run directory.
+    pub dir: &'a Path,
+    /// Global attributes of the files.
+    pub meta: &'a [(String, AttrValue)],
+    /// NetCDF flavour.
+    pub format: Format,
+}
+
+/// Runs `sim` to `scene.run.t_end`: `record` appends one sample to the series, `snapshot`
+/// writes snapshot `k` (0 is the initial state). Returns the wall-clock seconds of the
+/// integration.
+pub(crate) fn run_loop<S: Stepper>(
+    sim: &mut S,
+    scene: &Scene,
+    out: &SeriesFile<'_>,
+    progress: bool,
+    series: &mut Series,
+    record: &mut dyn FnMut(&S, &mut Series),
+    snapshot: &mut dyn FnMut(&S, usize) -> Result<(), Failure>,
+) -> Result<f64, Failure> {
+    let io = |e: roche_io::IoError| Failure::User(e.to_string());
+    let n_snap = scene.run.snapshots;
+    let n_samples = SERIES_SAMPLES.div_ceil(n_snap) * n_snap;
+    let t_end = scene.run.t_end;
+    let series_path = out.dir.join("series.nc");
+    record(sim, series);
+    snapshot(sim, 0)?;
+
+    let bar = progress_bar(progress, t_end);
+    let started = Instant::now();
+    let mut last_draw = Instant::now();
+    let mut next_sample = 1;
+    for k in 1..=n_snap {
+        let t = t_end * k as f64 / n_snap as f64;
+        while sim.time() < t {
+            let step = sim.step_towards(t).and_then(|dt| {
+                if sim.steps() > scene.run.max_steps {
+                    Err(format!(
+                        "numerical failure at t = {:.6e} (step {}): run.max_steps = {} exceeded \
+                         (dt = {dt:.3e})",
+                        sim.time(),
+                        sim.steps(),
+                        scene.run.max_steps
+                    ))
+                } else {
+                    Ok(dt)
+                }
+            });
+            if let Err(e) = step {
+                bar.abandon();
+                series
+                    .write(&series_path, out.meta, out.format)
+                    .map_err(io)?;
+                return Err(Failure::Numerical(format!(
+                    "{e}; the last good snapshot is {}",
+                    out.dir.join(snapshot_file_name(k - 1)).display()
+                )));
+            }
+            let sample_time = t_end * next_sample as f64 / n_samples as f64;
+            if sim.time() >= sample_time && sim.time() < t {
+                record(sim, series);
+                while t_end * next_sample as f64 / n_samples as f64 <= sim.time() {
+                    next_sample += 1;
+                }
+            }
+            if last_draw.elapsed() > Duration::from_millis(200) {
+                last_draw = Instant::now();
+                let rate = sim.steps() as f64 / started.elapsed().as_secs_f64();
+                bar.set_position((sim.time() / t_end * 1000.0) as u64);
+                bar.set_message(format!(
+                    "t = {:.3}/{t_end} · {} steps · {rate:.0} steps/s",
+                    sim.time(),
+                    sim.steps()
+                ));
+            }
+        }
+        record(sim, series);
+        next_sample = k * n_samples / n_snap + 1;
+        snapshot(sim, k)?;
+        series
+            .write(&series_path, out.meta, out.format)
+            .map_err(io)?;
+    }
+    bar.finish_and_clear();
+    Ok(started.elapsed().as_secs_f64())
+}
+
+fn progress_bar(show: bool, t_end: f64) -> ProgressBar {
+    if !show {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(1000);
+    bar.set_style(
+        ProgressStyle::with_template("[{elapsed_precise}] {wide_bar} {msg} · ETA {eta}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    bar.set_message(format!("t = 0/{t_end}"));
+    bar
+}
