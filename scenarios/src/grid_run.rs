@@ -21,7 +21,7 @@ use crate::grid_plots::{self, Panel};
 use crate::plots;
 use crate::ring_analysis::{self, RingProfiles};
 use crate::run::{RunOutcome, prepare_dir};
-use crate::run_loop::{SeriesFile, Stepper, run_loop};
+use crate::run_loop::{SeriesFile, Stepper, file_attributes, run_figures, run_loop};
 
 /// Runs a validated grid scene into `dir`.
 pub fn run_grid_scene(
@@ -36,14 +36,7 @@ pub fn run_grid_scene(
     prepare_dir(dir)?;
     let io = |e: roche_io::IoError| Failure::User(e.to_string());
     roche_io::write_text_atomic(&dir.join("scene.toml"), &scene.to_toml()).map_err(io)?;
-    let meta: Vec<(String, AttrValue)> = vec![
-        ("scene".into(), AttrValue::Text(scene.name.clone())),
-        ("solver".into(), AttrValue::Text("grid".into())),
-        (
-            "description".into(),
-            AttrValue::Text(scene.description.clone()),
-        ),
-    ];
+    let meta = file_attributes(scene, "grid");
     let mut series = Series::default();
     let mut initial: Option<Fields> = None;
     let mut last: Option<Fields> = None;
@@ -79,8 +72,14 @@ pub fn run_grid_scene(
 
     let mesh = sim.mesh();
     let mut summary = Summary::new();
-    summary.push("scene", scene.name.as_str(), "", "scene name");
-    summary.push("solver", "grid", "", "the solver that ran");
+    run_figures(
+        &mut summary,
+        scene,
+        "grid",
+        sim.steps(),
+        wall,
+        (started - built).as_secs_f64(),
+    );
     summary.push(
         "riemann_solver",
         format!("{:?}", sim.scheme().riemann)
@@ -90,25 +89,6 @@ pub fn run_grid_scene(
         "the numerical flux",
     );
     summary.push("cells", mesh.cells() as i64, "1", "interior cells");
-    summary.push(
-        "threads",
-        rayon::current_num_threads() as i64,
-        "1",
-        "worker threads",
-    );
-    summary.push("steps", sim.steps() as i64, "1", "time steps taken");
-    summary.push(
-        "wall_seconds",
-        wall,
-        "s",
-        "wall-clock time of the time integration",
-    );
-    summary.push(
-        "setup_seconds",
-        (started - built).as_secs_f64(),
-        "s",
-        "wall-clock time of building the initial state",
-    );
     summary.push(
         "cell_updates_per_second",
         mesh.cells() as f64 * sim.steps() as f64 / wall,

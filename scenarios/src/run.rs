@@ -12,7 +12,7 @@ use roche_sph::Simulation;
 use crate::Failure;
 use crate::plots;
 use crate::ring_analysis::{self, RingSnapshot};
-use crate::run_loop::{SeriesFile, Stepper, run_loop};
+use crate::run_loop::{SeriesFile, Stepper, file_attributes, run_figures, run_loop};
 
 /// What a finished run leaves behind.
 pub struct RunOutcome {
@@ -76,14 +76,7 @@ pub fn run_scene(
     let io = |e: roche_io::IoError| Failure::User(e.to_string());
     roche_io::write_text_atomic(&dir.join("scene.toml"), &scene.to_toml()).map_err(io)?;
 
-    let meta: Vec<(String, AttrValue)> = vec![
-        ("scene".into(), AttrValue::Text(scene.name.clone())),
-        ("solver".into(), AttrValue::Text("sph".into())),
-        (
-            "description".into(),
-            AttrValue::Text(scene.description.clone()),
-        ),
-    ];
+    let meta = file_attributes(scene, "sph");
     let n_snap = scene.run.snapshots;
     let mut series = Series::default();
     let mut impulses: Vec<[f64; 2]> = Vec::new();
@@ -108,28 +101,15 @@ pub fn run_scene(
     )?;
 
     let mut summary = Summary::new();
-    summary.push("scene", scene.name.as_str(), "", "scene name");
-    summary.push("solver", "sph", "", "the solver that ran");
-    summary.push("particles", sim.len() as i64, "1", "particle count");
-    summary.push(
-        "threads",
-        rayon::current_num_threads() as i64,
-        "1",
-        "worker threads",
-    );
-    summary.push("steps", sim.steps() as i64, "1", "time steps taken");
-    summary.push(
-        "wall_seconds",
+    run_figures(
+        &mut summary,
+        scene,
+        "sph",
+        sim.steps(),
         wall,
-        "s",
-        "wall-clock time of the time integration",
-    );
-    summary.push(
-        "setup_seconds",
         (started - built).as_secs_f64(),
-        "s",
-        "wall-clock time of building the initial state",
     );
+    summary.push("particles", sim.len() as i64, "1", "particle count");
     summary.push(
         "particle_steps_per_second",
         sim.len() as f64 * sim.steps() as f64 / wall,

@@ -8,7 +8,7 @@ use std::path::Path;
 use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressStyle};
-use roche_io::{AttrValue, Format, Series, snapshot_file_name};
+use roche_io::{AttrValue, Format, Series, Summary, snapshot_file_name};
 use roche_scene::Scene;
 
 use crate::Failure;
@@ -127,4 +127,48 @@ fn progress_bar(show: bool, t_end: f64) -> ProgressBar {
     );
     bar.set_message(format!("t = 0/{t_end}"));
     bar
+}
+
+/// The global attributes of a run's NetCDF files: scene name, solver and description.
+pub(crate) fn file_attributes(scene: &Scene, solver: &str) -> Vec<(String, AttrValue)> {
+    vec![
+        ("scene".into(), AttrValue::Text(scene.name.clone())),
+        ("solver".into(), AttrValue::Text(solver.into())),
+        (
+            "description".into(),
+            AttrValue::Text(scene.description.clone()),
+        ),
+    ]
+}
+
+/// The figures every run reports first: scene, solver, threads, steps and timings.
+pub(crate) fn run_figures(
+    summary: &mut Summary,
+    scene: &Scene,
+    solver: &str,
+    steps: u64,
+    wall: f64,
+    setup: f64,
+) {
+    summary.push("scene", scene.name.as_str(), "", "scene name");
+    summary.push("solver", solver, "", "the solver that ran");
+    summary.push(
+        "threads",
+        rayon::current_num_threads() as i64,
+        "1",
+        "worker threads",
+    );
+    summary.push("steps", steps as i64, "1", "time steps taken");
+    summary.push(
+        "wall_seconds",
+        wall,
+        "s",
+        "wall-clock time of the time integration",
+    );
+    summary.push(
+        "setup_seconds",
+        setup,
+        "s",
+        "wall-clock time of building the initial state",
+    );
 }
