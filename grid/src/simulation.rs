@@ -33,9 +33,7 @@ use crate::setup::initial_primitives;
 use crate::state::{Conserved, Primitive, Thermo};
 use crate::timestep::max_rate;
 use crate::update::{Sources, stage};
-use crate::viscosity::{
-    KinematicViscosity, SoundSpeeds, ViscosityModel, add_viscous_fluxes, max_viscosity,
-};
+use crate::viscosity::{KinematicViscosity, SoundSpeeds, ViscosityModel, add_viscous_fluxes};
 
 /// A flux pass: mesh, primitives, γ, sound speeds, walls, output.
 type FluxPass = fn(&Mesh, &[Primitive], f64, &[f64], (bool, bool), &mut [Conserved]);
@@ -395,10 +393,10 @@ impl Simulation {
             return Err(self.failure(format!("time step collapsed to {dt:.3e}"), None));
         }
         self.u0.copy_from_slice(&self.u);
-        self.stage(dt, 0.0);
+        self.stage(dt, 0.0)?;
         if self.scheme.integrator == Integrator::Rk2 {
             self.primitives();
-            self.stage(dt, 0.5);
+            self.stage(dt, 0.5)?;
         }
         self.primitives();
         self.time += dt;
@@ -407,7 +405,7 @@ impl Simulation {
         Ok(())
     }
 
-    fn stage(&mut self, dt: f64, a: f64) {
+    fn stage(&mut self, dt: f64, a: f64) -> Result<(), NumericalFailure> {
         let (sound_face, sound_cell): (&[f64], &[f64]) = match &self.thermo {
             Thermo::Isothermal { cell, face } => (face, cell),
             Thermo::Adiabatic { .. } => (&[], &[]),
@@ -457,7 +455,7 @@ impl Simulation {
         } else {
             stage::<false>
         };
-        self.floors += update(
+        let result = update(
             &self.mesh,
             &mut self.u,
             &self.u0,
@@ -469,6 +467,24 @@ impl Simulation {
             a,
             self.scheme.density_floor,
         );
+        match result {
+            Ok(floors) => {
+                self.floors += floors;
+                Ok(())
+            }
+            Err((i1, i2)) => {
+                let position = self
+                    .mesh
+                    .cartesian_position(i1 + self.mesh.g1, i2 + self.mesh.g2);
+                Err(self.failure(
+                    format!(
+                        "negative density after a stage of dt = {dt:.3e}: the cell lost more \
+                         than its mass (time step too long for the flow?)"
+                    ),
+                    Some(((i1, i2), position)),
+                ))
+            }
+        }
     }
 
     /// Primitives of the interior from the conserved state, then the ghosts. An adiabatic
@@ -520,25 +536,14 @@ impl Simulation {
             Thermo::Adiabatic { .. } => &[],
         };
         let gamma = self.thermo.is_adiabatic().then_some(self.gamma);
-        let nu_max = self.viscosity.as_ref().map_or(0.0, |model| {
-            model.stiffness()
-                * max_viscosity(
-                    &self.mesh,
-                    &self.w,
-                    &model.shear,
-                    SoundSpeeds {
-                        gamma,
-                        face: &[],
-                        cell,
-                    },
-                )
-        });
-        max_rate(&self.mesh, &self.w, gamma, cell, nu_max).map_err(|(cell, what)| {
-            let (x, y) = self
-                .mesh
-                .cartesian_position(cell.0 + self.mesh.g1, cell.1 + self.mesh.g2);
-            self.failure(what, Some((cell, (x, y))))
-        })
+        max_rate(&self.mesh, &self.w, gamma, cell, self.viscosity.as_ref()).map_err(
+            |(cell, what)| {
+                let (x, y) = self
+                    .mesh
+                    .cartesian_position(cell.0 + self.mesh.g1, cell.1 + self.mesh.g2);
+                self.failure(what, Some((cell, (x, y))))
+            },
+        )
     }
 
     fn failure(

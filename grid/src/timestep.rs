@@ -1,15 +1,20 @@
 //! The time step: the Courant condition of the unsplit update and, for a viscous gas, the
 //! explicit diffusion limit; and the health check that stops a run whose state went bad.
 //!
-//! Hydrodynamic limit (unsplit, 2-D): `dt = C / max[(|v₁| + c)/Δx₁ + (|v₂| + c)/(h Δx₂)]`.
-//! Viscous limit: `dt = C / max[(8/3) ν (1/Δx₁² + 1/(h Δx₂)²)]`, the forward-Euler bound
-//! `Δx²/(2 ν_eff)` for the stiffest stress component (`ν_eff = 4ν/3` in `τ_rr`) with the
-//! same safety factor.
+//! `dt = C / max over cells of (R_adv + R_visc)`: the rates add, since a stage applies both.
+//!
+//! - Advection (unsplit, 2-D): `R_adv = (|v₁| + c)/Δx₁ + (|v₂| + c)/(h Δx₂)`.
+//! - Viscosity: `R_visc = 2 D (1/Δx₁² + 1/(h Δx₂)²)`, the forward-Euler bound
+//!   `dt ≤ 1/(2 D Σ 1/Δx²)` for diffusion with coefficient `D = 2 (4/3 + b) ν(r)`: the
+//!   stiffest stress component `τ_rr = (4/3 + b) Σ ν ∂v_r/∂r`, doubled because the harmonic
+//!   mean face density may reach twice the density of a near-empty cell. ν is evaluated in
+//!   each cell, so a radius-dependent ν (α disks) limits only where it is large.
 
 use rayon::prelude::*;
 
 use crate::mesh::Mesh;
 use crate::state::Primitive;
+use crate::viscosity::ViscosityModel;
 
 /// The largest signal rate `1/dt` of the interior, or the first bad cell `(i1, i2)` with
 /// what is wrong there.
@@ -18,7 +23,7 @@ pub fn max_rate(
     w: &[Primitive],
     gamma: Option<f64>,
     sound_cell: &[f64],
-    nu_max: f64,
+    viscosity: Option<&ViscosityModel>,
 ) -> Result<f64, ((usize, usize), String)> {
     let stride = mesh.stride();
     let azimuthal = mesh.g2 > 0;
@@ -31,8 +36,9 @@ pub fn max_rate(
             } else {
                 0.0
             };
-            let viscous = 8.0 / 3.0 * nu_max * (inv1 * inv1 + inv2 * inv2);
-            let mut rate: f64 = viscous;
+            let diffusion = 2.0 * (inv1 * inv1 + inv2 * inv2);
+            let r = mesh.centre1[i];
+            let mut rate: f64 = 0.0;
             for j in mesh.interior2() {
                 let p = &w[i * stride + j];
                 let c = match gamma {
@@ -52,8 +58,12 @@ pub fn max_rate(
                     );
                     return Err(((i - mesh.g1, j - mesh.g2), what));
                 }
-                let r = (p.velocity1.abs() + c) * inv1 + (p.velocity2.abs() + c) * inv2;
-                rate = rate.max(r);
+                let viscous = viscosity.map_or(0.0, |model| {
+                    let d = 2.0 * (4.0 / 3.0) * model.stiffness() * model.shear.at(r, c * c);
+                    d * diffusion
+                });
+                let advective = (p.velocity1.abs() + c) * inv1 + (p.velocity2.abs() + c) * inv2;
+                rate = rate.max(advective + viscous);
             }
             Ok(rate)
         })

@@ -37,7 +37,12 @@ pub struct Sources<'a> {
 }
 
 /// One Runge–Kutta stage: `U ← a U₀ + (1 − a)(U + dt L(U))`; the energy only when
-/// `ADIABATIC`. Returns how many cells the
+/// `ADIABATIC`.
+///
+/// Returns how many cells the density floor raised, or the first cell `(i1, i2)` (interior
+/// indices) that held more than the floor and ended the stage with a negative density: it lost
+/// more than its mass in one stage, which no stable step does, so the run must stop there
+/// rather than hide it under the floor. Returns how many cells the
 /// density floor raised. A floored cell keeps the velocity and temperature it had at the start
 /// of the stage.
 #[allow(clippy::too_many_arguments)]
@@ -52,7 +57,7 @@ pub fn stage<const ADIABATIC: bool>(
     dt: f64,
     a: f64,
     density_floor: f64,
-) -> u64 {
+) -> Result<u64, (usize, usize)> {
     let (g1, g2, n1, n2, stride) = (mesh.g1, mesh.g2, mesh.n1, mesh.n2, mesh.stride());
     let b = 1.0 - a;
     u.par_chunks_mut(stride)
@@ -80,6 +85,7 @@ pub fn stage<const ADIABATIC: bool>(
             });
             let wrow = &w[i * stride..(i + 1) * stride];
             let mut floors = 0;
+            let mut broken = None;
             for k in 0..n2 {
                 let j = g2 + k;
                 let (fl, fu) = (&lower[k], &upper[k]);
@@ -110,6 +116,9 @@ pub fn stage<const ADIABATIC: bool>(
                         - (a_hi * fu.density * dphi_hi - a_lo * fl.density * dphi_lo) * inv_v;
                     c.energy = a * c0.energy + b * (c.energy + dt * d_energy);
                 }
+                if c.density < 0.0 && p.density > density_floor * (1.0 + 1e-9) && broken.is_none() {
+                    broken = Some((ii, k));
+                }
                 if c.density < density_floor {
                     // A floor cell that dipped below the floor by round-off is not a hit.
                     let hit = c.density < density_floor * (1.0 - 1e-9);
@@ -125,7 +134,18 @@ pub fn stage<const ADIABATIC: bool>(
                     }
                 }
             }
-            floors
+            match broken {
+                Some(cell) => Err(cell),
+                None => Ok(floors),
+            }
         })
-        .sum()
+        // The first broken cell in row order, whatever the thread count.
+        .reduce(
+            || Ok(0),
+            |a, b| match (a, b) {
+                (Ok(x), Ok(y)) => Ok(x + y),
+                (Err(x), Err(y)) => Err(x.min(y)),
+                (Err(x), _) | (_, Err(x)) => Err(x),
+            },
+        )
 }

@@ -226,29 +226,3 @@ pub fn add_viscous_fluxes(
 fn harmonic_mean(a: f64, b: f64) -> f64 {
     2.0 * a * b / (a + b)
 }
-
-/// The largest `ν` over the interior cells, for the viscous time step.
-pub fn max_viscosity(
-    mesh: &Mesh,
-    w: &[Primitive],
-    nu: &KinematicViscosity,
-    sound: SoundSpeeds<'_>,
-) -> f64 {
-    let stride = mesh.stride();
-    mesh.interior1()
-        .into_par_iter()
-        .map(|i| {
-            mesh.interior2()
-                .map(|j| {
-                    let p = &w[i * stride + j];
-                    let c2 = sound.squared(
-                        sound.cell.get(i).copied().unwrap_or(0.0),
-                        p.density,
-                        p.pressure,
-                    );
-                    nu.at(mesh.centre1[i], c2)
-                })
-                .fold(0.0, f64::max)
-        })
-        .reduce(|| 0.0, f64::max)
-}

@@ -212,3 +212,42 @@ fn steady_disks_stay_steady_at_second_order_for_every_closure() {
         assert!(fine < 1e-4, "{eos}: L1 {fine:e}");
     }
 }
+
+/// A uniform flow across the polar mesh is steady, but unlike gas at rest it is not steady
+/// term by term: the radial and azimuthal fluxes, the geometric source Σ v_φ²/r and the
+/// angular-momentum fluxes must cancel between them. With the analytic state in the ghost
+/// cells the L1 change of Σ after t = 1 is the truncation error, and must fall at least as
+/// N^-1.8 from n_r = 32 to 64 (REFERENCES 6.3.1 asks for a moving steady state besides the
+/// static one; the static test cannot see a wrong geometric factor, this one can).
+#[test]
+fn uniform_flow_across_the_polar_mesh_converges_at_second_order() {
+    let error = |n_r: usize| {
+        let mesh = format!(
+            "n_r = {n_r}\nn_phi = {}\nspacing = \"log\"\ninner = \"fixed\"\nouter = \"fixed\"",
+            2 * n_r
+        );
+        let s = scene(
+            "kind = \"none\"",
+            "profile = \"uniform\"\ndensity = 1.0\nvelocity_x = 0.3\nvelocity_y = 0.1",
+            ADIABATIC,
+            "kind = \"none\"",
+            "hllc",
+            &mesh,
+        );
+        let mut sim = Simulation::new(&s).unwrap();
+        sim.run_until(1.0).unwrap();
+        let f = sim.fields();
+        let m = sim.mesh();
+        let (mut change, mut area) = (0.0, 0.0);
+        for (k, i) in m.interior1().enumerate() {
+            for j in 0..m.n2 {
+                change += (f.density[k * m.n2 + j] - 1.0).abs() * m.volume[i];
+                area += m.volume[i];
+            }
+        }
+        change / area
+    };
+    let (coarse, fine) = (error(32), error(64));
+    let order = (coarse / fine).log2();
+    assert!(order >= 1.8, "L1 {coarse:e} -> {fine:e}, order {order:.2}");
+}

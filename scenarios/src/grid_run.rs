@@ -109,32 +109,33 @@ pub fn run_grid_scene(
             "cells raised to grid.pressure_floor, summed over stages",
         );
     }
-    conservation_figures(&series, mesh.geometry, &mut summary);
+    conservation_figures(&series, &initial, mesh, &mut summary);
     deviation_figures(mesh, &initial, &last, &mut summary);
 
     let exact = shock_tube_exact(scene, mesh, sim.time());
     if let Some(exact) = &exact {
+        // ∫ |q − q_exact| dx along the tube, averaged over y on a 2-D mesh.
         let dx = mesh.width1(mesh.g1);
         let l1 = |num: &[f64], ex: &[f64]| -> f64 {
-            num.iter().zip(ex).map(|(a, b)| (a - b).abs()).sum::<f64>() * dx
+            num.iter().zip(ex).map(|(a, b)| (a - b).abs()).sum::<f64>() * dx / mesh.n2 as f64
         };
         summary.push(
             "l1_error",
             l1(&last.density, &exact.density),
-            "M L-2",
-            "sum |rho - rho_exact| dx at t_end (exact: Toro's exact Riemann solution at cell centres)",
+            "M L-1",
+            "integral of |rho - rho_exact| dx at t_end (exact: Toro's exact Riemann solution at cell centres)",
         );
         summary.push(
             "l1_error_velocity",
             l1(&last.velocity1, &exact.velocity1),
-            "L T-1",
-            "sum |u - u_exact| dx at t_end",
+            "L2 T-1",
+            "integral of |u - u_exact| dx at t_end",
         );
         summary.push(
             "l1_error_pressure",
             l1(&last.pressure, &exact.pressure),
-            "M T-2",
-            "sum |P - P_exact| dx at t_end",
+            "M L T-2",
+            "integral of |P - P_exact| dx at t_end",
         );
     }
     let ring = match mesh.geometry {
@@ -333,23 +334,43 @@ fn write_snapshot(
         .map_err(|e| Failure::User(e.to_string()))
 }
 
-fn conservation_figures(series: &Series, geometry: Geometry, summary: &mut Summary) {
-    let max_rel = |v: &[f64]| {
-        let v0 = v[0];
-        v.iter().map(|x| ((x - v0) / v0).abs()).fold(0.0, f64::max)
+/// Drifts of the totals over the run. The angular momentum is normalised by
+/// `∫ Σ r |v_φ| dA` at t = 0, so a flow with no net rotation reports a meaningful figure.
+/// A NaN anywhere in the series makes the figure NaN.
+fn conservation_figures(series: &Series, initial: &Fields, mesh: &Mesh, summary: &mut Summary) {
+    let max_drift = |v: &[f64], scale: f64| {
+        v.iter()
+            .map(|x| ((x - v[0]) / scale).abs())
+            .fold(0.0, |m: f64, d| {
+                if d.is_nan() || m.is_nan() {
+                    f64::NAN
+                } else {
+                    m.max(d)
+                }
+            })
     };
     summary.push(
         "mass_rel_drift",
-        max_rel(&series.mass),
+        max_drift(&series.mass, series.mass[0]),
         "1",
         "max |M(t) - M(0)| / M(0) over the run (boundary fluxes included)",
     );
-    if geometry == Geometry::Polar {
+    if mesh.geometry == Geometry::Polar {
+        let mut scale = 0.0;
+        for (k, i) in mesh.interior1().enumerate() {
+            for m in 0..mesh.n2 {
+                let n = k * mesh.n2 + m;
+                scale += mesh.volume[i]
+                    * initial.density[n]
+                    * mesh.centre1[i]
+                    * initial.velocity2[n].abs();
+            }
+        }
         summary.push(
             "angular_momentum_rel_drift",
-            max_rel(&series.angular_momentum),
+            max_drift(&series.angular_momentum, scale),
             "1",
-            "max |L(t) - L(0)| / |L(0)| over the run (boundary fluxes included)",
+            "max |L(t) - L(0)| / integral of Sigma r |v_phi| dA at t = 0 (boundary fluxes included)",
         );
     }
 }

@@ -120,6 +120,23 @@ pub fn run_study(study: &Study, origin: &str, dir: &Path) -> Result<RunOutcome, 
         );
         curves.push((v.label.clone(), cells, errors));
     }
+    // What the second-order scheme gains over the first-order one at the finest resolution.
+    for (label, _, errors) in &curves {
+        let Some(stem) = label.strip_suffix(".second") else {
+            continue;
+        };
+        let first = curves
+            .iter()
+            .find(|(l, _, _)| l.strip_suffix(".first") == Some(stem));
+        if let (Some((_, _, first)), Some(second)) = (first, errors.last()) {
+            summary.push(
+                format!("{stem}.second_order_gain"),
+                first.last().copied().unwrap_or(f64::NAN) / second,
+                "1",
+                "first-order error / second-order error at the finest resolution",
+            );
+        }
+    }
     roche_io::write_summary(&dir.join("summary.json"), &summary)
         .map_err(|e| Failure::User(e.to_string()))?;
     let series: Vec<ConvergenceSeries<'_>> = curves

@@ -97,7 +97,29 @@ const FIRST_ORDER_WHY: &str =
 const SECOND_ORDER_WHY: &str =
     "second-order TVD: contacts spread as N^-2/3, shocks converge as N^-1";
 
-const SOD_TARGETS: [Target; 6] = [
+/// Second order must pay: at the finest N it cuts the error of the first-order scheme.
+const GAIN_WHY: &str = "second order cuts the first-order error at the finest N (orders 0.82 vs 0.65, 4x smaller constant)";
+const TORO_GAIN_WHY: &str = "second order at least halves the first-order error at the finest N";
+
+const SOD_TARGETS: [Target; 9] = [
+    Target {
+        figure: "osher.second_order_gain",
+        pick: Pick::Value,
+        bound: Bound::AtLeast(3.0),
+        why: GAIN_WHY,
+    },
+    Target {
+        figure: "hllc.second_order_gain",
+        pick: Pick::Value,
+        bound: Bound::AtLeast(3.0),
+        why: GAIN_WHY,
+    },
+    Target {
+        figure: "exact.second_order_gain",
+        pick: Pick::Value,
+        bound: Bound::AtLeast(3.0),
+        why: GAIN_WHY,
+    },
     Target {
         figure: "osher.first.convergence_order",
         pick: Pick::Value,
@@ -136,7 +158,31 @@ const SOD_TARGETS: [Target; 6] = [
     },
 ];
 
-const TORO_TARGETS: [Target; 8] = [
+const TORO_TARGETS: [Target; 12] = [
+    Target {
+        figure: "test2.osher.second_order_gain",
+        pick: Pick::Value,
+        bound: Bound::AtLeast(2.0),
+        why: TORO_GAIN_WHY,
+    },
+    Target {
+        figure: "test3.osher.second_order_gain",
+        pick: Pick::Value,
+        bound: Bound::AtLeast(2.0),
+        why: TORO_GAIN_WHY,
+    },
+    Target {
+        figure: "test4.osher.second_order_gain",
+        pick: Pick::Value,
+        bound: Bound::AtLeast(2.0),
+        why: TORO_GAIN_WHY,
+    },
+    Target {
+        figure: "test5.osher.second_order_gain",
+        pick: Pick::Value,
+        bound: Bound::AtLeast(2.0),
+        why: TORO_GAIN_WHY,
+    },
     Target {
         figure: "test2.osher.first.convergence_order",
         pick: Pick::Value,
