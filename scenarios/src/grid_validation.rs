@@ -65,6 +65,66 @@ t_end = 5.1
 snapshots = 1
 "#;
 
+/// A uniform flow (v_x, v_y) = (0.3, 0.1) across a logarithmic polar mesh, no gravity, the
+/// analytic state in the ghost cells: steady, but only if the radial and azimuthal fluxes, the
+/// geometric source Σ v_φ²/r and the angular-momentum fluxes cancel between them (a moving
+/// steady state; the gas at rest of `well-balanced` is steady term by term).
+pub const UNIFORM_FLOW_SCENE: &str = r#"
+name = "uniform-flow"
+description = "uniform flow across a polar mesh: steady to truncation error"
+[gravity]
+kind = "none"
+[disk]
+profile = "uniform"
+density = 1.0
+velocity_x = 0.3
+velocity_y = 0.1
+[eos]
+kind = "adiabatic"
+gamma = 1.4
+sound_speed = 1.0
+[viscosity]
+kind = "none"
+[grid]
+riemann = "osher"
+[grid.mesh]
+kind = "polar"
+n_r = 32
+n_phi = 64
+r_in = 0.4
+r_out = 2.5
+spacing = "log"
+inner = "fixed"
+outer = "fixed"
+[run]
+t_end = 1.0
+snapshots = 1
+"#;
+
+/// `uniform-flow`: the moving steady state at n_r = 32…128 (n_φ = 2 n_r).
+pub fn uniform_flow_study(quick: bool) -> Study {
+    let n: &[usize] = if quick { &[32, 64] } else { &[32, 64, 128] };
+    Study {
+        variants: vec![Variant {
+            label: "osher.second".into(),
+            scene: UNIFORM_FLOW_SCENE,
+            overrides: vec!["output.plots=false".into()],
+        }],
+        resolutions: n
+            .iter()
+            .map(|&cells| Resolution {
+                cells,
+                overrides: vec![
+                    format!("grid.mesh.n_r={cells}"),
+                    format!("grid.mesh.n_phi={}", 2 * cells),
+                ],
+            })
+            .collect(),
+        error_figure: "l1_change",
+        title: "uniform flow across the polar mesh: L1 change of density at t = 1",
+    }
+}
+
 /// An axisymmetric isothermal disk between walls: the walls give no pressure support, so
 /// the edges relax with sound waves and epicycles while mass and angular momentum may change
 /// only by round-off. 10 orbits at the inner edge (P(0.4) = 1.59).

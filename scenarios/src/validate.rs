@@ -343,6 +343,17 @@ const PROBLEMS: &[Problem] = &[
         ],
     },
     Problem {
+        name: "uniform-flow",
+        about: "uniform flow across the polar mesh (a moving steady state), n_r = 32-128",
+        kind: Kind::Study(grid_validation::uniform_flow_study),
+        targets: &[Target {
+            figure: "osher.second.convergence_order",
+            pick: Pick::Value,
+            bound: Bound::AtLeast(1.8),
+            why: "fluxes and the geometric source cancel to second order in a moving steady flow",
+        }],
+    },
+    Problem {
         name: "conservation",
         about: "disk between reflecting walls in a point-mass potential, 10 inner orbits",
         kind: Kind::Single {

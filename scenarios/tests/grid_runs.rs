@@ -81,6 +81,7 @@ fn quick_grid_validation_passes() {
             "toro",
             "keplerian-convergence",
             "well-balanced",
+            "uniform-flow",
             "conservation",
             "ring-spreading-grid",
             "ring-spreading-grid-ns",
