@@ -27,7 +27,11 @@ pub fn check_command(path: &Path, set: &[String]) -> Result<ExitCode, Failure> {
     let scene = Scene::from_path(path, set).map_err(|e| Failure::User(e.to_string()))?;
     print!("{}", scene.to_toml());
     if let Some(nu) = scene.nominal_viscosity() {
-        println!("# nominal shear viscosity zeta c h / 8 = {nu:.6e}");
+        if scene.sph.is_some() {
+            println!("# nominal shear viscosity zeta c h / 8 = {nu:.6e}");
+        } else {
+            println!("# shear viscosity nu = {nu:.6e}");
+        }
     }
     Ok(ExitCode::SUCCESS)
 }
