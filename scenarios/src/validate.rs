@@ -66,6 +66,8 @@ enum Kind {
     },
     /// A convergence study: every variant at every resolution (see [`crate::study`]).
     Study(fn(bool) -> Study),
+    /// Figures computed directly (no scene), e.g. the binary's geometry.
+    Computed(fn() -> Summary),
 }
 
 const RING_SCENE: &str = include_str!("../ring-spreading.toml");
@@ -234,6 +236,103 @@ const TORO_TARGETS: [Target; 12] = [
 ];
 
 const PROBLEMS: &[Problem] = &[
+    Problem {
+        name: "binary-potential",
+        about: "L1, Roche lobes, r_31 and r_circ against the REFERENCES 5.2 table",
+        kind: Kind::Computed(binary_figures),
+        targets: &[
+            Target {
+                figure: "q0.05.l1",
+                pick: Pick::Value,
+                bound: Bound::Within(0.768745, 0.768755),
+                why: "REFERENCES 5.2: 0.76875 (derived+verified), to the printed digits",
+            },
+            Target {
+                figure: "q0.05.roche_lobe_primary",
+                pick: Pick::Value,
+                bound: Bound::Within(0.629735, 0.629745),
+                why: "REFERENCES 5.2: 0.62974 (derived+verified), to the printed digits",
+            },
+            Target {
+                figure: "q0.05.roche_lobe_secondary",
+                pick: Pick::Value,
+                bound: Bound::Within(0.168325, 0.168335),
+                why: "REFERENCES 5.2: 0.16833 (derived+verified), to the printed digits",
+            },
+            Target {
+                figure: "q0.05.resonance_radius_31",
+                pick: Pick::Value,
+                bound: Bound::Within(0.472985, 0.472995),
+                why: "REFERENCES 5.2: 0.47299 (derived+verified), to the printed digits",
+            },
+            Target {
+                figure: "q0.05.circularisation_radius",
+                pick: Pick::Value,
+                bound: Bound::Within(0.366705, 0.366715),
+                why: "REFERENCES 5.2: 0.36671 (derived+verified), to the printed digits",
+            },
+            Target {
+                figure: "q0.25.l1",
+                pick: Pick::Value,
+                bound: Bound::Within(0.638075, 0.638085),
+                why: "REFERENCES 5.2: 0.63808 (derived+verified), to the printed digits",
+            },
+            Target {
+                figure: "q0.25.roche_lobe_primary",
+                pick: Pick::Value,
+                bound: Bound::Within(0.501395, 0.501405),
+                why: "REFERENCES 5.2: 0.50140 (derived+verified), to the printed digits",
+            },
+            Target {
+                figure: "q0.25.roche_lobe_secondary",
+                pick: Pick::Value,
+                bound: Bound::Within(0.267595, 0.267605),
+                why: "REFERENCES 5.2: 0.26760 (derived+verified), to the printed digits",
+            },
+            Target {
+                figure: "q0.25.resonance_radius_31",
+                pick: Pick::Value,
+                bound: Bound::Within(0.446285, 0.446295),
+                why: "REFERENCES 5.2: 0.44629 (derived+verified), to the printed digits",
+            },
+            Target {
+                figure: "q0.25.circularisation_radius",
+                pick: Pick::Value,
+                bound: Bound::Within(0.207195, 0.207205),
+                why: "REFERENCES 5.2: 0.20720 (derived+verified), to the printed digits",
+            },
+            Target {
+                figure: "q1.l1",
+                pick: Pick::Value,
+                bound: Bound::Within(0.499995, 0.500005),
+                why: "REFERENCES 5.2: 0.50000 (derived+verified), to the printed digits",
+            },
+            Target {
+                figure: "q1.roche_lobe_primary",
+                pick: Pick::Value,
+                bound: Bound::Within(0.378915, 0.378925),
+                why: "REFERENCES 5.2: 0.37892 (derived+verified), to the printed digits",
+            },
+            Target {
+                figure: "q1.roche_lobe_secondary",
+                pick: Pick::Value,
+                bound: Bound::Within(0.378915, 0.378925),
+                why: "REFERENCES 5.2: 0.37892 (derived+verified), to the printed digits",
+            },
+            Target {
+                figure: "q1.resonance_radius_31",
+                pick: Pick::Value,
+                bound: Bound::Within(0.381565, 0.381575),
+                why: "REFERENCES 5.2: 0.38157 (derived+verified), to the printed digits",
+            },
+            Target {
+                figure: "q1.circularisation_radius",
+                pick: Pick::Value,
+                bound: Bound::Within(0.124995, 0.125005),
+                why: "REFERENCES 5.2: 0.12500 (derived+verified), to the printed digits",
+            },
+        ],
+    },
     Problem {
         name: "ring-spreading",
         about: "Murray (1996) Fig. 1: Gaussian ring, linear SPH viscosity, switch off",
@@ -447,6 +546,48 @@ const PROBLEMS: &[Problem] = &[
     },
 ];
 
+/// The binary's geometry at the mass ratios of REFERENCES 5.2 (distances from the primary,
+/// units of the separation).
+fn binary_figures() -> Summary {
+    let mut s = Summary::new();
+    for (label, q) in [("0.05", 0.05), ("0.25", 0.25), ("1", 1.0)] {
+        let Ok(b) = roche_potential::Binary::new(q) else {
+            continue;
+        };
+        let figures = [
+            (
+                "l1",
+                b.l1(),
+                "distance of L1 from the primary (Newton iteration)",
+            ),
+            (
+                "roche_lobe_primary",
+                b.roche_lobe_primary(),
+                "Eggleton (1983) volume radius of the primary's lobe",
+            ),
+            (
+                "roche_lobe_secondary",
+                b.roche_lobe_secondary(),
+                "Eggleton (1983) volume radius of the donor's lobe",
+            ),
+            (
+                "resonance_radius_31",
+                b.resonance_radius_31(),
+                "3:1 resonance radius 3^(-2/3) (1+q)^(-1/3)",
+            ),
+            (
+                "circularisation_radius",
+                b.circularisation_radius(),
+                "(1+q) b1^4",
+            ),
+        ];
+        for (name, value, what) in figures {
+            s.push(format!("q{label}.{name}"), value, "L", what);
+        }
+    }
+    s
+}
+
 /// One figure's verdict.
 struct Verdict {
     problem: &'static str,
@@ -535,6 +676,14 @@ pub fn validate_command(
                 run_scene(&scene, &origin, &dir, true)?
             }
             Kind::Study(plan) => run_study(&plan(quick), &origin, &dir)?,
+            Kind::Computed(figures) => {
+                let summary = figures();
+                std::fs::create_dir_all(&dir)
+                    .map_err(|e| Failure::User(format!("cannot create {}: {e}", dir.display())))?;
+                roche_io::write_summary(&dir.join("summary.json"), &summary)
+                    .map_err(|e| Failure::User(e.to_string()))?;
+                crate::run::RunOutcome { dir, summary }
+            }
         };
         for t in problem.targets {
             let value = pick(&outcome.summary, t);

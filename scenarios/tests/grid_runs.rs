@@ -86,6 +86,7 @@ fn quick_grid_validation_passes() {
             "ring-spreading-grid",
             "ring-spreading-grid-ns",
             "ring-spreading-grid-wide",
+            "binary-potential",
         ],
     );
     let text = stdout(&out);
