@@ -20,6 +20,13 @@
 //!   profiles (REFERENCES §1.6 (ii)).
 //! - [`conserved`]: total mass, linear momentum and angular momentum, summed
 //!   reproducibly to round-off (REFERENCES §1.6 (iii)).
+//! - [`azimuthal_modes`]: azimuthal Fourier amplitudes and phases of Σ(r, φ) (realfft),
+//!   global mode strengths, the spiral pitch angle from the radial derivative of the mode
+//!   phase, its WKB reference, and disk eccentricity from the m = 1 mode and from the
+//!   mass-weighted eccentricity vector (REFERENCES §2.4, §4.5).
+//! - [`alpha`]: Ṁ(r) and the Reynolds, mass-flux and angular-momentum-flux α of a disk,
+//!   time-averaged over a window, and the disk radius beside r₃₁ and the truncation radius
+//!   (REFERENCES §3).
 //! - Numerical building blocks: [`bessel`] (exponentially scaled I_ν for real order,
 //!   negative orders included), [`quadrature`] (Gauss–Legendre), [`summation`]
 //!   (Neumaier compensated sums).
@@ -28,6 +35,8 @@
 //! star) or G(M₁ + M₂) = 1 with binary separation a = 1. Each function states the
 //! dimensions of its inputs and result.
 
+pub mod alpha;
+pub mod azimuthal_modes;
 pub mod bessel;
 pub mod conserved;
 pub mod profile;
@@ -37,6 +46,15 @@ pub mod smoothed_profile;
 pub mod summation;
 pub mod viscosity_fit;
 
+pub use alpha::{
+    AlphaAccumulator, AlphaProfiles, AlphaSettings, DiskRadii, PolarFields, PolarMesh, SoundSpeed,
+    disk_radius,
+};
+pub use azimuthal_modes::{
+    AzimuthalFourier, DiscEccentricity, GlobalMode, LogSpiralFit, ModeSpectrum, PitchAngle,
+    Winding, disc_eccentricity, fit_log_spiral, particle_mode, pitch_angle_profile,
+    polar_disc_eccentricity, unwrap_phase, wkb_tan_pitch, wkb_tan_pitch_keplerian,
+};
 pub use bessel::bessel_i_scaled;
 pub use conserved::{angular_momentum, linear_momentum, total_mass};
 pub use profile::{RadialBins, annulus_surface_density, l1_error};
