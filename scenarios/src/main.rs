@@ -4,6 +4,7 @@
 //! bad arguments, unwritable output), reported before any work starts; 3 a numerical failure
 //! during a run (the last good snapshot is kept).
 
+mod diagnostic_validation;
 mod grid_plots;
 mod grid_run;
 mod grid_validation;

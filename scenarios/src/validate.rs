@@ -237,6 +237,62 @@ const TORO_TARGETS: [Target; 12] = [
 
 const PROBLEMS: &[Problem] = &[
     Problem {
+        name: "fourier-modes",
+        about: "planted m = 1, 2, 3 modes and a log spiral measured by the shared mode diagnostics",
+        kind: Kind::Computed(crate::diagnostic_validation::fourier_figures),
+        targets: &[
+            Target {
+                figure: "planted_amplitude_error",
+                pick: Pick::Value,
+                bound: Bound::AtMost(1e-12),
+                why: "an exact DFT of a band-limited field (the issue's 1e-12)",
+            },
+            Target {
+                figure: "planted_phase_error",
+                pick: Pick::Value,
+                bound: Bound::AtMost(1e-12),
+                why: "an exact DFT of a band-limited field (the issue's 1e-12)",
+            },
+            Target {
+                figure: "spiral_pitch_error",
+                pick: Pick::Value,
+                bound: Bound::AtMost(1e-9),
+                why: "the phase of a log spiral is linear in ln r: the fit is exact to round-off",
+            },
+            Target {
+                figure: "spiral_trailing",
+                pick: Pick::Value,
+                bound: Bound::Within(1.0, 1.0),
+                why: "the planted spiral trails (phase falls outward)",
+            },
+        ],
+    },
+    Problem {
+        name: "alpha-estimators",
+        about: "the alpha estimators on a synthetic steady viscous disk and a planted Reynolds stress",
+        kind: Kind::Computed(crate::diagnostic_validation::alpha_figures),
+        targets: &[
+            Target {
+                figure: "alpha_mass_flux_rel_error",
+                pick: Pick::Value,
+                bound: Bound::AtMost(1e-12),
+                why: "Mdot = 3 pi nu Sigma (1 - (r_in/r)^1/2) holds exactly for the steady disk",
+            },
+            Target {
+                figure: "alpha_reynolds_steady",
+                pick: Pick::Value,
+                bound: Bound::AtMost(1e-12),
+                why: "an axisymmetric disk has no Reynolds stress (round-off only)",
+            },
+            Target {
+                figure: "alpha_reynolds_rel_error",
+                pick: Pick::Value,
+                bound: Bound::AtMost(1e-12),
+                why: "<dv_r dv_phi> of two cos(phi) fields is A B / 2 exactly on a uniform phi grid",
+            },
+        ],
+    },
+    Problem {
         name: "binary-potential",
         about: "L1, Roche lobes, r_31 and r_circ against the REFERENCES 5.2 table",
         kind: Kind::Computed(binary_figures),

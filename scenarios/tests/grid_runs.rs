@@ -87,6 +87,8 @@ fn quick_grid_validation_passes() {
             "ring-spreading-grid-ns",
             "ring-spreading-grid-wide",
             "binary-potential",
+            "fourier-modes",
+            "alpha-estimators",
         ],
     );
     let text = stdout(&out);
