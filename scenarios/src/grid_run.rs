@@ -21,7 +21,7 @@ use crate::grid_plots::{self, Panel};
 use crate::plots;
 use crate::ring_analysis::{self, RingProfiles};
 use crate::run::{RunOutcome, prepare_dir};
-use crate::run_loop::{SeriesFile, Stepper, file_attributes, run_figures, run_loop};
+use crate::run_loop::{SeriesFile, file_attributes, run_figures, run_loop};
 
 /// Runs a validated grid scene into `dir`.
 pub fn run_grid_scene(
@@ -203,20 +203,6 @@ pub fn run_grid_scene(
         dir: dir.to_path_buf(),
         summary,
     })
-}
-
-impl Stepper for Simulation {
-    fn time(&self) -> f64 {
-        Simulation::time(self)
-    }
-    fn steps(&self) -> u64 {
-        Simulation::steps(self)
-    }
-    fn step_towards(&mut self, t_stop: f64) -> Result<f64, String> {
-        Simulation::step_towards(self, t_stop)
-            .map(|r| r.dt)
-            .map_err(|e| e.to_string())
-    }
 }
 
 /// The exact solution of a shock-tube scene at time `t`, at the cell centres.

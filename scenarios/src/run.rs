@@ -12,7 +12,7 @@ use roche_sph::Simulation;
 use crate::Failure;
 use crate::plots;
 use crate::ring_analysis::{self, RingSnapshot};
-use crate::run_loop::{SeriesFile, Stepper, file_attributes, run_figures, run_loop};
+use crate::run_loop::{SeriesFile, file_attributes, run_figures, run_loop};
 
 /// What a finished run leaves behind.
 pub struct RunOutcome {
@@ -151,20 +151,6 @@ pub fn run_scene(
         dir: dir.to_path_buf(),
         summary,
     })
-}
-
-impl Stepper for Simulation {
-    fn time(&self) -> f64 {
-        Simulation::time(self)
-    }
-    fn steps(&self) -> u64 {
-        Simulation::steps(self)
-    }
-    fn step_towards(&mut self, t_stop: f64) -> Result<f64, String> {
-        Simulation::step_towards(self, t_stop)
-            .map(|r| r.dt)
-            .map_err(|e| e.to_string())
-    }
 }
 
 /// Creates the run directory and removes a previous run's files from it (only the kinds of

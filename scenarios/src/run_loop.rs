@@ -27,6 +27,27 @@ pub(crate) trait Stepper {
     fn step_towards(&mut self, t_stop: f64) -> Result<f64, String>;
 }
 
+/// Both solvers' simulations have the same `time`, `steps` and `step_towards`.
+macro_rules! stepper {
+    ($sim:ty) => {
+        impl Stepper for $sim {
+            fn time(&self) -> f64 {
+                <$sim>::time(self)
+            }
+            fn steps(&self) -> u64 {
+                <$sim>::steps(self)
+            }
+            fn step_towards(&mut self, t_stop: f64) -> Result<f64, String> {
+                <$sim>::step_towards(self, t_stop)
+                    .map(|r| r.dt)
+                    .map_err(|e| e.to_string())
+            }
+        }
+    };
+}
+stepper!(roche_sph::Simulation);
+stepper!(roche_grid::Simulation);
+
 /// Where the loop writes `series.nc`.
 pub(crate) struct SeriesFile<'a> {
     /// The run directory.
