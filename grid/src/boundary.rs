@@ -9,8 +9,28 @@ use roche_scene::Boundary;
 use crate::mesh::{Geometry, Mesh};
 use crate::state::Primitive;
 
+/// An inflow sector of the outer polar edge: the ghost cells with `|φ − φ₀| < half_width`
+/// hold `state` (the L1 stream of a binary).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Inflow {
+    /// Azimuth of the sector's centre (rad).
+    pub azimuth: f64,
+    /// Half of the sector's angular width (rad).
+    pub half_width: f64,
+    /// The inflowing gas, velocities relative to the mesh.
+    pub state: Primitive,
+}
+
+impl Inflow {
+    /// Whether a ghost cell at azimuth `phi` lies in the sector.
+    fn covers(&self, phi: f64) -> bool {
+        let d = (phi - self.azimuth).rem_euclid(std::f64::consts::TAU);
+        d.min(std::f64::consts::TAU - d) < self.half_width
+    }
+}
+
 /// The boundary of each mesh edge.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Boundaries {
     /// At the lower edge of direction 1 (x_min, or r_in).
     pub lower1: Boundary,
@@ -20,6 +40,8 @@ pub struct Boundaries {
     pub lower2: Boundary,
     /// At the upper edge of direction 2 (periodic on a polar mesh).
     pub upper2: Boundary,
+    /// An inflow sector overriding the upper direction-1 edge (polar meshes).
+    pub inflow: Option<Inflow>,
 }
 
 impl Boundaries {
@@ -49,6 +71,16 @@ pub fn fill_ghosts(mesh: &Mesh, bc: &Boundaries, w: &mut [Primitive], fixed: &[P
     if mesh.g1 > 0 {
         fill_direction1(mesh, bc.lower1, false, w, fixed);
         fill_direction1(mesh, bc.upper1, true, w, fixed);
+        if let Some(inflow) = &bc.inflow {
+            for k in 0..mesh.g1 {
+                let ghost = mesh.g1 + mesh.n1 + k;
+                for i2 in mesh.interior2() {
+                    if inflow.covers(mesh.centre2(i2)) {
+                        w[mesh.index(ghost, i2)] = inflow.state;
+                    }
+                }
+            }
+        }
     }
     if mesh.g2 > 0 {
         for i1 in 0..mesh.rows() {
@@ -88,6 +120,20 @@ fn fill_direction1(
                     }
                 }
                 Boundary::Outflow => w[mesh.index(nearest, i2)],
+                Boundary::Absorbing => {
+                    let m = w[mesh.index(nearest, i2)];
+                    Primitive {
+                        velocity1: if upper {
+                            m.velocity1.max(0.0)
+                        } else {
+                            m.velocity1.min(0.0)
+                        },
+                        // The inertial v_φ continues (the mesh may rotate).
+                        velocity2: m.velocity2 + mesh.frame_velocity(nearest)
+                            - mesh.frame_velocity(ghost),
+                        ..m
+                    }
+                }
                 Boundary::Fixed => fixed[gi],
                 Boundary::ZeroTorque => {
                     let m = w[mesh.index(nearest, i2)];
@@ -98,8 +144,13 @@ fn fill_direction1(
                     } else {
                         m.velocity1.min(0.0)
                     };
+                    // The inertial v_φ is Keplerian; the mesh may rotate.
                     let velocity2 = if polar {
-                        m.velocity2 * (mesh.centre1[nearest] / mesh.centre1[ghost]).sqrt()
+                        let (frame_n, frame_g) =
+                            (mesh.frame_velocity(nearest), mesh.frame_velocity(ghost));
+                        (m.velocity2 + frame_n)
+                            * (mesh.centre1[nearest] / mesh.centre1[ghost]).sqrt()
+                            - frame_g
                     } else {
                         m.velocity2
                     };
@@ -132,6 +183,17 @@ fn fill_row(mesh: &Mesh, kind: Boundary, upper: bool, row: &mut [Primitive], fix
                 }
             }
             Boundary::Outflow | Boundary::ZeroTorque => row[nearest],
+            Boundary::Absorbing => {
+                let m = row[nearest];
+                Primitive {
+                    velocity2: if upper {
+                        m.velocity2.max(0.0)
+                    } else {
+                        m.velocity2.min(0.0)
+                    },
+                    ..m
+                }
+            }
             Boundary::Fixed => fixed[ghost],
         };
     }

@@ -12,6 +12,8 @@
 //! | [`reconstruct`] | piecewise-linear reconstruction and its limiters |
 //! | [`riemann`] | Osher, HLLC and exact Riemann solvers behind one trait |
 //! | [`flux`] | the face fluxes of both directions |
+//! | [`gravity`] | the central mass, a companion's tide, the rotating frame's potential |
+//! | [`orbital_advection`] | the exact azimuthal shift by the orbital motion (FARGO) |
 //! | [`viscosity`] | explicit Navier–Stokes shear stress |
 //! | [`update`] | flux differences, geometric and gravitational sources |
 //! | [`boundary`] | ghost-cell boundary conditions |
@@ -26,7 +28,9 @@
 pub mod boundary;
 pub mod error;
 pub mod flux;
+pub mod gravity;
 pub mod mesh;
+pub mod orbital_advection;
 pub mod reconstruct;
 pub mod riemann;
 pub mod setup;
@@ -38,4 +42,4 @@ pub mod viscosity;
 
 pub use error::{NumericalFailure, SetupError};
 pub use mesh::{Geometry, Mesh};
-pub use simulation::{Fields, Scheme, Simulation, StepReport, Totals};
+pub use simulation::{Fields, Physics, Scheme, Simulation, StepReport, Totals};

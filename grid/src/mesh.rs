@@ -12,6 +12,10 @@
 //! azimuthal face has area `Δr`; a cell has volume `(r₊² − r₋²) Δφ / 2`; the cell's
 //! reference radius is the mid-point `r_c = (r₋ + r₊)/2`, so that
 //! `(A₊ − A₋)/V = 1/r_c` exactly as the geometric source `(Σ v_φ² + P)/r` needs.
+//!
+//! A polar mesh may rotate about its origin at a constant rate Ω (the corotating frame of a
+//! binary, centred on the primary): velocities are then measured relative to the mesh, and
+//! the frame velocity `Ω r` is the one place the rotation enters (see [`crate::state`]).
 
 use std::f64::consts::TAU;
 
@@ -58,6 +62,8 @@ pub struct Mesh {
     /// Metric factor of direction 2, per row: 1 or `r_c` (the physical width is
     /// `metric2 · delta2`, and the φ momentum variable is `Σ r_c v_φ`).
     pub metric2: Vec<f64>,
+    /// Angular velocity Ω of the mesh about its origin (0 unless a polar mesh corotates).
+    pub rotation: f64,
 }
 
 impl Mesh {
@@ -154,7 +160,24 @@ impl Mesh {
             area2,
             volume,
             metric2,
+            rotation: 0.0,
         }
+    }
+
+    /// The same mesh rotating about its origin at angular velocity `omega` (polar only).
+    pub fn rotating(self, omega: f64) -> Self {
+        debug_assert!(self.geometry == Geometry::Polar || omega == 0.0);
+        Self {
+            rotation: omega,
+            ..self
+        }
+    }
+
+    /// The azimuthal frame velocity `Ω r_c` of row `i1`: the inertial `v_φ` is the mesh's
+    /// `v_φ` plus this.
+    #[inline(always)]
+    pub fn frame_velocity(&self, i1: usize) -> f64 {
+        self.rotation * self.centre1[i1]
     }
 
     /// Rows, ghosts included.

@@ -14,12 +14,15 @@ use crate::state::Primitive;
 /// `v_φ² = G M / r + (r/Σ) dP/dr = G M / r + c² (d ln Σ/d ln r + d ln c²/d ln r)` for an
 /// isothermal or locally isothermal gas (REFERENCES 6.3.2) and
 /// `G M / r + (c²/γ) d ln Σ/d ln r` for an adiabatic gas with `P = Σ c² / γ`; it gets the
-/// viscous drift of its profile if the scene asks. Outside the profile's support the
-/// density is the floor.
+/// viscous drift of its profile if the scene asks. Outside the profile's support (and
+/// everywhere for an `empty` disk, which a stream fills) the density is the floor, on circular
+/// orbits. `gm` is `G M` of the central mass (the primary of a binary; 0 for none); on a
+/// rotating mesh `v_φ` is given relative to the mesh (the frame velocity `Ω r` taken off),
+/// and a `uniform` gas's velocity is relative to the mesh.
 pub fn initial_primitives(
     scene: &Scene,
     mesh: &Mesh,
-    point_mass: Option<f64>,
+    gm: f64,
     density_floor: f64,
 ) -> Result<Vec<Primitive>, SetupError> {
     let gamma = scene.eos.gamma;
@@ -35,7 +38,7 @@ pub fn initial_primitives(
         for i2 in 0..mesh.stride() {
             let cell = &mut w[mesh.index(i1, i2)];
             match scene.disk {
-                Disk::GaussianRing { .. } | Disk::PowerLaw { .. } => {
+                Disk::GaussianRing { .. } | Disk::PowerLaw { .. } | Disk::Empty {} => {
                     let r = mesh.centre1[i1];
                     let (sigma, dlnsigma) = scene.disk.surface_density(r);
                     let density = sigma.max(density_floor);
@@ -47,7 +50,7 @@ pub fn initial_primitives(
                         }
                         EosKind::Adiabatic => c2 / gamma.unwrap_or(1.0) * dlnsigma,
                     };
-                    let v2 = point_mass.unwrap_or(0.0) / r + support;
+                    let v2 = gm / r + support;
                     if v2.is_nan() || v2 <= 0.0 {
                         return Err(SetupError {
                             message: format!(
@@ -63,7 +66,7 @@ pub fn initial_primitives(
                     *cell = Primitive {
                         density,
                         velocity1,
-                        velocity2: v2.sqrt(),
+                        velocity2: v2.sqrt() - mesh.frame_velocity(i1),
                         pressure: pressure_of(density, r),
                     };
                 }
@@ -98,13 +101,6 @@ pub fn initial_primitives(
                         velocity2: 0.0,
                         pressure: s[2],
                     };
-                }
-                Disk::Empty {} => {
-                    return Err(SetupError {
-                        message: "disk.profile = \"empty\" needs mass injection, which is not \
-                                  available in this version"
-                            .into(),
-                    });
                 }
             }
         }

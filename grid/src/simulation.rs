@@ -18,25 +18,33 @@
 //! `rk1` (forward Euler) with `constant` reconstruction is the first-order Godunov scheme.
 
 use rayon::prelude::*;
+use roche_potential::Binary;
 use roche_scene::{
     Boundary, EosKind, Gravity, GridConfig, Integrator, Limiter as LimiterKind, MeshConfig,
     Reconstruction, Riemann, Scene, Spacing, Viscosity,
 };
 
-use crate::boundary::{Boundaries, fill_ghosts};
+use crate::boundary::{Boundaries, Inflow, fill_ghosts};
 use crate::error::{NumericalFailure, SetupError};
-use crate::flux::{direction1, direction2};
+use crate::flux::{direction1, direction2, first_order_correction};
+use crate::gravity::Gravity as Field;
 use crate::mesh::{Geometry, Mesh};
+use crate::orbital_advection::OrbitalAdvection;
 use crate::reconstruct::{Constant, Limiter, Minmod, MonotonisedCentral, VanLeer};
 use crate::riemann::{Exact, Hllc, Osher, RiemannSolver};
 use crate::setup::initial_primitives;
 use crate::state::{Conserved, Primitive, Thermo};
 use crate::timestep::max_rate;
-use crate::update::{Sources, stage};
+use crate::update::{Sources, floor_states, stage};
 use crate::viscosity::{KinematicViscosity, SoundSpeeds, ViscosityModel, add_viscous_fluxes};
 
-/// A flux pass: mesh, primitives, γ, sound speeds, walls, output.
-type FluxPass = fn(&Mesh, &[Primitive], f64, &[f64], (bool, bool), &mut [Conserved]);
+/// Rounds of the first-order flux correction a stage may take before the run stops.
+const FIRST_ORDER_ROUNDS: usize = 4;
+
+/// A direction-1 flux pass: mesh, primitives, γ, sound speeds, walls, output.
+type FluxPass1 = fn(&Mesh, &[Primitive], f64, &[f64], (bool, bool), &mut [Conserved]);
+/// A direction-2 flux pass: as direction 1, with the orbital-advection velocity per row.
+type FluxPass2 = fn(&Mesh, &[Primitive], f64, &[f64], &[f64], (bool, bool), &mut [Conserved]);
 
 /// The numerical scheme, fixed for a run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -86,12 +94,14 @@ pub struct Totals {
     pub mass: f64,
     /// `∫ Σ v₁ dA` (x momentum; on a polar mesh, the radial momentum integral).
     pub momentum1: f64,
-    /// `∫ Σ h v₂ dA`: y momentum, or the angular momentum `∫ Σ r v_φ dA` on a polar mesh.
+    /// `∫ Σ h v₂ dA`: y momentum, or the angular momentum `∫ Σ r v_φ dA` on a polar mesh
+    /// (inertial, `∫ Σ r (v_φ + Ω r) dA`, on a rotating mesh).
     pub momentum2: f64,
     /// `∫ E dA` (adiabatic; 0 when isothermal).
     pub energy: f64,
-    /// `∫ Σ Φ dA` in the central point mass's potential `Φ = −G M / r_c` (0 without one);
-    /// `energy + potential_energy` is conserved by the adiabatic scheme.
+    /// `∫ Σ Φ dA`, with `Φ` the potential the energy sees at the cell centres (the central
+    /// mass, a companion's tide, and `−½ Ω² r²` on a rotating mesh; 0 without gravity);
+    /// `energy + potential_energy` is conserved by the adiabatic scheme in a closed box.
     pub potential_energy: f64,
 }
 
@@ -108,19 +118,46 @@ pub struct Fields {
     pub pressure: Vec<f64>,
 }
 
+/// The physical set-up of a simulation: the mesh, the closure, the boundaries and the
+/// fields the gas moves in.
+pub struct Physics {
+    /// The mesh (rotating, for a binary).
+    pub mesh: Mesh,
+    /// The closure.
+    pub thermo: Thermo,
+    /// γ (adiabatic; 0 otherwise).
+    pub gamma: f64,
+    /// The boundary of each edge.
+    pub boundaries: Boundaries,
+    /// The gravitational field.
+    pub gravity: Field,
+    /// Orbital advection, if on.
+    pub orbital: Option<OrbitalAdvection>,
+    /// Explicit viscosity, if any.
+    pub viscosity: Option<ViscosityModel>,
+    /// Per row (ghosts included), the `P/Σ` that caps the temperature of a floored cell of
+    /// an adiabatic gas (`c(r)²/γ` of the scene's sound speed); `None`: no cap.
+    pub floor_temperature: Option<Vec<f64>>,
+}
+
 /// A grid simulation.
 pub struct Simulation {
     mesh: Mesh,
     thermo: Thermo,
     gamma: f64,
     boundaries: Boundaries,
-    point_mass: Option<f64>,
+    gravity: Field,
+    orbital: Option<OrbitalAdvection>,
     viscosity: Option<ViscosityModel>,
     scheme: Scheme,
-    flux1: FluxPass,
-    flux2: FluxPass,
+    flux1: FluxPass1,
+    flux2: FluxPass2,
     u: Vec<Conserved>,
     u0: Vec<Conserved>,
+    u_stage: Vec<Conserved>,
+    broken: Vec<bool>,
+    corrections: u64,
+    floor: Vec<Primitive>,
     w: Vec<Primitive>,
     fixed: Vec<Primitive>,
     face1: Vec<Conserved>,
@@ -133,7 +170,7 @@ pub struct Simulation {
     pressure_floors: u64,
 }
 
-fn passes<R: RiemannSolver, L: Limiter>(adiabatic: bool) -> (FluxPass, FluxPass) {
+fn passes<R: RiemannSolver, L: Limiter>(adiabatic: bool) -> (FluxPass1, FluxPass2) {
     if adiabatic {
         (direction1::<R, L, true>, direction2::<R, L, true>)
     } else {
@@ -141,7 +178,7 @@ fn passes<R: RiemannSolver, L: Limiter>(adiabatic: bool) -> (FluxPass, FluxPass)
     }
 }
 
-fn passes_for<R: RiemannSolver>(scheme: &Scheme, adiabatic: bool) -> (FluxPass, FluxPass) {
+fn passes_for<R: RiemannSolver>(scheme: &Scheme, adiabatic: bool) -> (FluxPass1, FluxPass2) {
     match (scheme.reconstruction, scheme.limiter) {
         (Reconstruction::Constant, _) => passes::<R, Constant>(adiabatic),
         (Reconstruction::Plm, LimiterKind::Minmod) => passes::<R, Minmod>(adiabatic),
@@ -156,7 +193,7 @@ impl Simulation {
         let grid = scene.grid.as_ref().ok_or_else(|| SetupError {
             message: "the scene has no [grid] section".into(),
         })?;
-        let (mesh, boundaries) = match grid.mesh {
+        let (mesh, mut boundaries) = match grid.mesh {
             MeshConfig::Polar {
                 n_r,
                 n_phi,
@@ -173,6 +210,7 @@ impl Simulation {
                     upper1: outer,
                     lower2: Boundary::Periodic,
                     upper2: Boundary::Periodic,
+                    inflow: None,
                 },
             ),
             MeshConfig::Cartesian {
@@ -193,17 +231,24 @@ impl Simulation {
                     upper1: x_upper,
                     lower2: y_lower,
                     upper2: y_upper,
+                    inflow: None,
                 },
             ),
         };
-        let point_mass = match scene.gravity {
-            Gravity::PointMass { gm } => Some(gm),
-            Gravity::None {} => None,
-            Gravity::Binary { .. } => {
-                return Err(SetupError {
-                    message: "gravity.kind = \"binary\" is not available in the grid solver yet"
-                        .into(),
-                });
+        let (mesh, gravity) = match &scene.gravity {
+            Gravity::PointMass { gm } => (mesh, Field::point_mass(*gm)),
+            Gravity::None {} => (mesh, Field::none()),
+            Gravity::Binary { q, tidal_modes } => {
+                if mesh.geometry != Geometry::Polar {
+                    return Err(SetupError {
+                        message: "a binary needs a polar mesh centred on the primary".into(),
+                    });
+                }
+                let binary = Binary::new(*q).map_err(|message| SetupError { message })?;
+                // The mesh corotates with the binary: Ω_orb = 1 in code units.
+                let mesh = mesh.rotating(1.0);
+                let field = Field::binary(&mesh, &binary, tidal_modes.as_deref());
+                (mesh, field)
             }
         };
         let (thermo, gamma) = match scene.eos.kind {
@@ -227,6 +272,7 @@ impl Simulation {
                 )
             }
         };
+        let central = (gravity.central > 0.0).then_some(gravity.central);
         let viscosity = match scene.viscosity {
             Viscosity::Constant { nu, bulk } => Some(ViscosityModel {
                 shear: KinematicViscosity::Constant(nu),
@@ -239,8 +285,8 @@ impl Simulation {
             Viscosity::Alpha { alpha, bulk } => Some(ViscosityModel {
                 shear: KinematicViscosity::Alpha {
                     alpha,
-                    gm: point_mass.ok_or_else(|| SetupError {
-                        message: "viscosity.kind = \"alpha\" needs a point-mass gravity".into(),
+                    gm: central.ok_or_else(|| SetupError {
+                        message: "viscosity.kind = \"alpha\" needs a central mass".into(),
                     })?,
                 },
                 bulk,
@@ -259,26 +305,80 @@ impl Simulation {
                 message: "explicit viscosity is built for polar meshes only".into(),
             });
         }
+        if let Some(stream) = &scene.stream {
+            let r_out = mesh.face1[mesh.g1 + mesh.n1];
+            let pressure = match &thermo {
+                Thermo::Isothermal { face, .. } => stream.density * face[mesh.g1 + mesh.n1].powi(2),
+                Thermo::Adiabatic { gamma } => {
+                    let c = stream.sound_speed.or(scene.eos.sound_speed).unwrap_or(0.0);
+                    stream.density * c * c / gamma
+                }
+            };
+            debug_assert!(r_out > 0.0);
+            boundaries.inflow = Some(Inflow {
+                azimuth: 0.0,
+                half_width: 0.5 * stream.width_degrees.to_radians(),
+                state: Primitive {
+                    density: stream.density,
+                    velocity1: -stream.speed,
+                    velocity2: 0.0,
+                    pressure,
+                },
+            });
+        }
         let scheme = Scheme::from_config(grid);
-        let w = initial_primitives(scene, &mesh, point_mass, scheme.density_floor)?;
+        let orbital = match (grid.orbital_advection, central) {
+            (true, Some(gm)) => Some(OrbitalAdvection::keplerian(&mesh, gm)),
+            (true, None) => {
+                return Err(SetupError {
+                    message: "grid.orbital_advection needs a central mass".into(),
+                });
+            }
+            (false, _) => None,
+        };
+        let w = initial_primitives(scene, &mesh, gravity.central, scheme.density_floor)?;
+        let floor_temperature = match (&thermo, scene.eos.sound_speed) {
+            (Thermo::Adiabatic { gamma }, Some(_)) => Some(
+                mesh.centre1
+                    .iter()
+                    .map(|&r| scene.eos.sound_speed_at(r).powi(2) / gamma)
+                    .collect(),
+            ),
+            _ => None,
+        };
         Self::from_state(
-            mesh, thermo, gamma, boundaries, point_mass, viscosity, scheme, w,
+            Physics {
+                mesh,
+                thermo,
+                gamma,
+                boundaries,
+                gravity,
+                orbital,
+                viscosity,
+                floor_temperature,
+            },
+            scheme,
+            w,
         )
     }
 
-    /// A simulation from its parts and an initial primitive state of every cell (ghosts
-    /// included: `fixed` boundaries keep those ghost values).
-    #[allow(clippy::too_many_arguments)]
+    /// A simulation from its physics, scheme and an initial primitive state of every cell
+    /// (ghosts included: `fixed` boundaries keep those ghost values).
     pub fn from_state(
-        mesh: Mesh,
-        thermo: Thermo,
-        gamma: f64,
-        boundaries: Boundaries,
-        point_mass: Option<f64>,
-        viscosity: Option<ViscosityModel>,
+        physics: Physics,
         scheme: Scheme,
         w: Vec<Primitive>,
     ) -> Result<Self, SetupError> {
+        let Physics {
+            mesh,
+            thermo,
+            gamma,
+            boundaries,
+            gravity,
+            orbital,
+            viscosity,
+            floor_temperature,
+        } = physics;
         if w.len() != mesh.len() {
             return Err(SetupError {
                 message: format!(
@@ -289,6 +389,9 @@ impl Simulation {
             });
         }
         let adiabatic = thermo.is_adiabatic();
+        let floor = floor_states(&mesh, gravity.central, scheme.density_floor, |i| {
+            floor_temperature.as_ref().map_or(f64::INFINITY, |t| t[i])
+        });
         let (flux1, flux2) = match scheme.riemann {
             Riemann::Osher => passes_for::<Osher>(&scheme, adiabatic),
             Riemann::Hllc => passes_for::<Hllc>(&scheme, adiabatic),
@@ -296,7 +399,10 @@ impl Simulation {
         };
         let energy_gamma = adiabatic.then_some(gamma);
         let u: Vec<Conserved> = (0..mesh.len())
-            .map(|k| w[k].to_conserved(mesh.metric2[k / mesh.stride()], energy_gamma))
+            .map(|k| {
+                let i = k / mesh.stride();
+                w[k].to_conserved(mesh.metric2[i], mesh.frame_velocity(i), energy_gamma)
+            })
             .collect();
         let mut sim = Self {
             face1: vec![Conserved::default(); (mesh.n1 + 1) * mesh.n2],
@@ -307,6 +413,10 @@ impl Simulation {
                 Vec::new()
             },
             u0: u.clone(),
+            u_stage: u.clone(),
+            broken: vec![false; mesh.cells()],
+            corrections: 0,
+            floor,
             u,
             fixed: w.clone(),
             w,
@@ -314,7 +424,8 @@ impl Simulation {
             thermo,
             gamma,
             boundaries,
-            point_mass,
+            gravity,
+            orbital,
             viscosity,
             scheme,
             flux1,
@@ -362,6 +473,11 @@ impl Simulation {
         self.floors
     }
 
+    /// How many cells the first-order flux correction rescued so far (cells × stages).
+    pub fn first_order_corrections(&self) -> u64 {
+        self.corrections
+    }
+
     /// How many times the pressure floor raised a cell so far (cells × stages; adiabatic).
     pub fn pressure_floor_count(&self) -> u64 {
         self.pressure_floors
@@ -392,6 +508,7 @@ impl Simulation {
         if !(dt > 0.0 && dt.is_finite()) {
             return Err(self.failure(format!("time step collapsed to {dt:.3e}"), None));
         }
+        self.shift(0.5 * dt);
         self.u0.copy_from_slice(&self.u);
         self.stage(dt, 0.0)?;
         if self.scheme.integrator == Integrator::Rk2 {
@@ -399,10 +516,26 @@ impl Simulation {
             self.stage(dt, 0.5)?;
         }
         self.primitives();
+        self.shift(0.5 * dt);
         self.time += dt;
         self.steps += 1;
         self.next_rate = self.rate()?;
         Ok(())
+    }
+
+    /// The orbital-advection shift by `dt` (Strang-split halves about the Runge–Kutta
+    /// step), and the primitives of the shifted state.
+    fn shift(&mut self, dt: f64) {
+        if let Some(oa) = &mut self.orbital {
+            let tidal = self
+                .gravity
+                .tidal
+                .as_ref()
+                .filter(|_| self.thermo.is_adiabatic())
+                .map(|t| (&t.cell[..], &t.face2[..]));
+            oa.shift(&self.mesh, &mut self.u, dt, tidal);
+            self.primitives();
+        }
     }
 
     fn stage(&mut self, dt: f64, a: f64) -> Result<(), NumericalFailure> {
@@ -425,6 +558,7 @@ impl Simulation {
                 &self.w,
                 self.gamma,
                 sound_cell,
+                self.orbital.as_ref().map_or(&[], |o| o.velocity()),
                 (b.wall2(false), b.wall2(true)),
                 &mut self.face2,
             );
@@ -446,16 +580,23 @@ impl Simulation {
             );
         }
         let sources = Sources {
-            point_mass: self.point_mass,
+            gravity: &self.gravity,
+            floor: &self.floor,
             tau_phiphi: self.viscosity.map(|_| &self.tau_phiphi[..]),
             gamma: self.thermo.is_adiabatic().then_some(self.gamma),
         };
-        let update = if self.thermo.is_adiabatic() {
+        let adiabatic = self.thermo.is_adiabatic();
+        let update = if adiabatic {
             stage::<true>
         } else {
             stage::<false>
         };
-        let result = update(
+        if a != 0.0 {
+            // The stage's input, for a redo after a first-order correction (the first
+            // stage's input is u0).
+            self.u_stage.copy_from_slice(&self.u);
+        }
+        let mut result = update(
             &self.mesh,
             &mut self.u,
             &self.u0,
@@ -466,7 +607,50 @@ impl Simulation {
             dt,
             a,
             self.scheme.density_floor,
+            &mut self.broken,
         );
+        // Each round corrects the cells the last one left negative (a corrected face also
+        // changes its neighbour), a few rounds at most.
+        for _ in 0..FIRST_ORDER_ROUNDS {
+            if result.is_ok() {
+                break;
+            }
+            let correct = if adiabatic {
+                first_order_correction::<true>
+            } else {
+                first_order_correction::<false>
+            };
+            self.corrections += correct(
+                &self.mesh,
+                &self.w,
+                self.gamma,
+                sound_face,
+                sound_cell,
+                self.orbital.as_ref().map_or(&[], |o| o.velocity()),
+                (
+                    (b.wall1(false), b.wall1(true)),
+                    (b.wall2(false), b.wall2(true)),
+                ),
+                &self.broken,
+                &mut self.face1,
+                &mut self.face2,
+            );
+            let input = if a != 0.0 { &self.u_stage } else { &self.u0 };
+            self.u.copy_from_slice(input);
+            result = update(
+                &self.mesh,
+                &mut self.u,
+                &self.u0,
+                &self.w,
+                &self.face1,
+                &self.face2,
+                sources,
+                dt,
+                a,
+                self.scheme.density_floor,
+                &mut self.broken,
+            );
+        }
         match result {
             Ok(floors) => {
                 self.floors += floors;
@@ -507,19 +691,19 @@ impl Simulation {
             .enumerate()
             .filter(|(i, _)| (g1..g1 + n1).contains(i))
             .map(|(i, (w_row, u_row))| {
-                let h = mesh.metric2[i];
+                let (h, frame) = (mesh.metric2[i], mesh.frame_velocity(i));
                 let mut floored = 0;
                 for j in mesh.interior2() {
                     w_row[j] = if adiabatic {
-                        let mut w = u_row[j].to_primitive::<true>(h, gamma, 0.0);
+                        let mut w = u_row[j].to_primitive::<true>(h, frame, gamma, 0.0);
                         if w.pressure < p_floor {
                             w.pressure = p_floor;
-                            u_row[j] = w.to_conserved(h, Some(gamma));
+                            u_row[j] = w.to_conserved(h, frame, Some(gamma));
                             floored += 1;
                         }
                         w
                     } else {
-                        u_row[j].to_primitive::<false>(h, 0.0, cell[i])
+                        u_row[j].to_primitive::<false>(h, frame, 0.0, cell[i])
                     };
                 }
                 floored
@@ -536,14 +720,21 @@ impl Simulation {
             Thermo::Adiabatic { .. } => &[],
         };
         let gamma = self.thermo.is_adiabatic().then_some(self.gamma);
-        max_rate(&self.mesh, &self.w, gamma, cell, self.viscosity.as_ref()).map_err(
-            |(cell, what)| {
-                let (x, y) = self
-                    .mesh
-                    .cartesian_position(cell.0 + self.mesh.g1, cell.1 + self.mesh.g2);
-                self.failure(what, Some((cell, (x, y))))
-            },
+        let orbital = self.orbital.as_ref().map_or(&[][..], |o| o.velocity());
+        max_rate(
+            &self.mesh,
+            &self.w,
+            gamma,
+            cell,
+            orbital,
+            self.viscosity.as_ref(),
         )
+        .map_err(|(cell, what)| {
+            let (x, y) = self
+                .mesh
+                .cartesian_position(cell.0 + self.mesh.g1, cell.1 + self.mesh.g2);
+            self.failure(what, Some((cell, (x, y))))
+        })
     }
 
     fn failure(
@@ -585,8 +776,8 @@ impl Simulation {
         let mut sums = [Compensated::default(); 5];
         for i in self.mesh.interior1() {
             let v = self.mesh.volume[i];
-            let phi = self.point_mass.map_or(0.0, |gm| -gm / self.mesh.centre1[i]);
-            for j in self.mesh.interior2() {
+            for (k, j) in self.mesh.interior2().enumerate() {
+                let phi = self.gravity.potential(&self.mesh, i, k);
                 let c = &self.u[self.mesh.index(i, j)];
                 sums[0].add(c.density * v);
                 sums[1].add(c.momentum1 * v);

@@ -5,6 +5,13 @@
 //! (`Σ v_y`, or the angular momentum density `Σ r v_φ`, so that a torque-free flow conserves
 //! it to round-off), and the total energy `E = P/(γ−1) + Σ v²/2` when the gas is adiabatic
 //! (unused, and never computed, when it is isothermal).
+//!
+//! On a mesh rotating at Ω the velocities are those relative to the mesh, but the angular
+//! momentum variable is the inertial one, `Σ r (v_φ + Ω r)` (Kley 1998): its equation has no
+//! Coriolis term, so angular momentum is conserved by the fluxes alone. The energy is the
+//! corotating one, `P/(γ−1) + Σ v²/2` with the relative `v`, whose potential includes the
+//! centrifugal `−½ Ω² r²` (the Jacobi integral of the gas). The conversions take the frame
+//! velocity `w = Ω r` (0 on a mesh at rest).
 
 /// The conserved variables of one cell (also used for a flux of them, and a rate of change).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -58,10 +65,10 @@ impl Thermo {
 }
 
 impl Primitive {
-    /// The conserved state, with metric `h` of direction 2 and (adiabatic) index `gamma`;
-    /// `gamma = None` leaves the energy at 0.
+    /// The conserved state, with metric `h` of direction 2, frame velocity `w` of direction 2
+    /// and (adiabatic) index `gamma`; `gamma = None` leaves the energy at 0.
     #[inline(always)]
-    pub fn to_conserved(&self, metric2: f64, gamma: Option<f64>) -> Conserved {
+    pub fn to_conserved(&self, metric2: f64, frame: f64, gamma: Option<f64>) -> Conserved {
         let energy = match gamma {
             Some(g) => {
                 self.pressure / (g - 1.0)
@@ -72,25 +79,26 @@ impl Primitive {
         Conserved {
             density: self.density,
             momentum1: self.density * self.velocity1,
-            momentum2: self.density * metric2 * self.velocity2,
+            momentum2: self.density * metric2 * (self.velocity2 + frame),
             energy,
         }
     }
 }
 
 impl Conserved {
-    /// The primitive state: adiabatic with index `gamma` (`ADIABATIC`), else isothermal with
-    /// sound speed `c`.
+    /// The primitive state (velocities relative to a mesh whose frame velocity is `frame`):
+    /// adiabatic with index `gamma` (`ADIABATIC`), else isothermal with sound speed `c`.
     #[inline(always)]
     pub fn to_primitive<const ADIABATIC: bool>(
         &self,
         metric2: f64,
+        frame: f64,
         gamma: f64,
         c: f64,
     ) -> Primitive {
         let inv = 1.0 / self.density;
         let velocity1 = self.momentum1 * inv;
-        let velocity2 = self.momentum2 * inv / metric2;
+        let velocity2 = self.momentum2 * inv / metric2 - frame;
         let pressure = if ADIABATIC {
             (gamma - 1.0)
                 * (self.energy
@@ -119,8 +127,9 @@ mod tests {
             velocity2: 1.9,
             pressure: 0.45,
         };
-        let u = w.to_conserved(1.7, Some(1.4));
-        let back = u.to_primitive::<true>(1.7, 1.4, 0.0);
+        let u = w.to_conserved(1.7, 0.6, Some(1.4));
+        assert!((u.momentum2 - 0.7 * 1.7 * (1.9 + 0.6)).abs() < 1e-14);
+        let back = u.to_primitive::<true>(1.7, 0.6, 1.4, 0.0);
         for (a, b) in [
             (w.density, back.density),
             (w.velocity1, back.velocity1),
@@ -130,8 +139,8 @@ mod tests {
             assert!((a - b).abs() < 1e-14, "{a} vs {b}");
         }
         let iso = w
-            .to_conserved(1.7, None)
-            .to_primitive::<false>(1.7, 0.0, 0.5);
+            .to_conserved(1.7, 0.0, None)
+            .to_primitive::<false>(1.7, 0.0, 0.0, 0.5);
         assert!((iso.pressure - 0.25 * 0.7).abs() < 1e-15);
     }
 }

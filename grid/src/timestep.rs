@@ -3,7 +3,9 @@
 //!
 //! `dt = C / max over cells of (R_adv + R_visc)`: the rates add, since a stage applies both.
 //!
-//! - Advection (unsplit, 2-D): `R_adv = (|v₁| + c)/Δx₁ + (|v₂| + c)/(h Δx₂)`.
+//! - Advection (unsplit, 2-D): `R_adv = (|v₁| + c)/Δx₁ + (|v₂ − v̄| + c)/(h Δx₂)`, where
+//!   `v̄` is the orbital-advection velocity of the row (0 without orbital advection: the
+//!   shift by `v̄` is exact for any step).
 //! - Viscosity: `R_visc = 2 D (1/Δx₁² + 1/(h Δx₂)²)`, the forward-Euler bound
 //!   `dt ≤ 1/(2 D Σ 1/Δx²)` for diffusion with coefficient `D = 2 (4/3 + b) ν(r)`: the
 //!   stiffest stress component `τ_rr = (4/3 + b) Σ ν ∂v_r/∂r`, doubled because the harmonic
@@ -17,12 +19,13 @@ use crate::state::Primitive;
 use crate::viscosity::ViscosityModel;
 
 /// The largest signal rate `1/dt` of the interior, or the first bad cell `(i1, i2)` with
-/// what is wrong there.
+/// what is wrong there; `orbital` is `v̄` per row (empty without orbital advection).
 pub fn max_rate(
     mesh: &Mesh,
     w: &[Primitive],
     gamma: Option<f64>,
     sound_cell: &[f64],
+    orbital: &[f64],
     viscosity: Option<&ViscosityModel>,
 ) -> Result<f64, ((usize, usize), String)> {
     let stride = mesh.stride();
@@ -38,6 +41,7 @@ pub fn max_rate(
             };
             let diffusion = 2.0 * (inv1 * inv1 + inv2 * inv2);
             let r = mesh.centre1[i];
+            let carried = orbital.get(i).copied().unwrap_or(0.0);
             let mut rate: f64 = 0.0;
             for j in mesh.interior2() {
                 let p = &w[i * stride + j];
@@ -62,7 +66,8 @@ pub fn max_rate(
                     let d = 2.0 * (4.0 / 3.0) * model.stiffness() * model.shear.at(r, c * c);
                     d * diffusion
                 });
-                let advective = (p.velocity1.abs() + c) * inv1 + (p.velocity2.abs() + c) * inv2;
+                let advective =
+                    (p.velocity1.abs() + c) * inv1 + ((p.velocity2 - carried).abs() + c) * inv2;
                 rate = rate.max(advective + viscous);
             }
             Ok(rate)

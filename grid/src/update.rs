@@ -10,30 +10,68 @@
 //! pressure. Subtracting `P` inside the difference is the same equation (since
 //! `(A₊ − A₋)/V = 1/r_c`) written so that a uniform gas at rest gives exactly zero: the
 //! scheme is well balanced. The angular momentum `Σ r v_φ` has no source in an axisymmetric
-//! potential, so it changes only by boundary fluxes.
+//! potential, so it changes only by boundary fluxes; a companion's tide adds the torque
+//! density `Σ r g_φ = −Σ ∂Φ_T/∂φ`.
+//!
+//! On a mesh rotating at Ω the `v_φ` of the curvature term is the inertial one, `v_φ + Ω r`:
+//! `Σ (v_φ + Ω r)²/r = Σ v_φ²/r + 2 Ω Σ v_φ + Σ Ω² r` holds the radial Coriolis and
+//! centrifugal forces, and the azimuthal Coriolis force is in the inertial angular momentum
+//! variable (Kley 1998).
 //!
 //! The work of gravity on an adiabatic gas is taken from the face mass fluxes,
 //! `−[A₊ F_Σ,₊ (Φ₊ − Φ) − A₋ F_Σ,₋ (Φ₋ − Φ)]/V`, the discrete form of `−∇·(Σ v Φ) + Φ ∇·(Σ v)`
 //! (e.g. Springel 2010, Mullen, Hanawa & Gammie 2021): the energy gained is then exactly the
 //! potential energy lost by the mass that crossed the faces, so `E + Σ Φ` is conserved to
-//! round-off. The cell-centred `−Σ v_r ∂Φ/∂r` is not consistent with the advected kinetic
+//! round-off (on a rotating mesh `Φ` includes `−½ Ω² r²`, and the conserved sum is the
+//! Jacobi integral of the gas). The cell-centred `−Σ v_r ∂Φ/∂r` is not consistent with the advected kinetic
 //! energy, and in a cold disk (kinetic / thermal ≈ γ M²/2 ≈ 10³ at Mach 30) the mismatch,
 //! O(Δr²) of the kinetic energy, swamps the thermal energy.
 
 use rayon::prelude::*;
 
+use crate::gravity::Gravity;
 use crate::mesh::Mesh;
 use crate::state::{Conserved, Primitive};
 
 /// The source terms of one stage.
 #[derive(Debug, Clone, Copy)]
 pub struct Sources<'a> {
-    /// `G M` of a central point mass, if there is one (polar meshes).
-    pub point_mass: Option<f64>,
+    /// The gravitational field.
+    pub gravity: &'a Gravity,
     /// `τ_φφ` at the cell centres when the gas is viscous.
     pub tau_phiphi: Option<&'a [f64]>,
     /// γ of an adiabatic gas (for the energy of a floored cell).
     pub gamma: Option<f64>,
+    /// Per row (ghosts included), the state a floored cell takes: see [`floor_states`].
+    pub floor: &'a [Primitive],
+}
+
+/// The state a cell raised to the density floor takes, per row: density `density_floor`,
+/// circular orbits about the central mass (`v_r = 0`, `v_φ = √(G M/r) − Ω r` relative to the
+/// mesh; at rest without a central mass), and at most the temperature `P/Σ` that
+/// `temperature` gives for the row (∞ for no cap; unused by an isothermal gas, whose pressure
+/// the closure sets). Floor gas has no dynamics worth keeping: carrying the
+/// velocity and temperature of a cell that was emptied lets rarefied gas run to speeds and
+/// temperatures that then set the time step (in a stream-fed binary, ~500 a Ω in cells at
+/// the floor).
+pub fn floor_states(
+    mesh: &Mesh,
+    gm: f64,
+    density_floor: f64,
+    temperature: impl Fn(usize) -> f64,
+) -> Vec<Primitive> {
+    (0..mesh.rows())
+        .map(|i| {
+            let r = mesh.centre1[i];
+            let circular = if gm > 0.0 { (gm / r).sqrt() } else { 0.0 };
+            Primitive {
+                density: density_floor,
+                velocity1: 0.0,
+                velocity2: circular - mesh.frame_velocity(i),
+                pressure: density_floor * temperature(i),
+            }
+        })
+        .collect()
 }
 
 /// One Runge–Kutta stage: `U ← a U₀ + (1 − a)(U + dt L(U))`; the energy only when
@@ -42,9 +80,9 @@ pub struct Sources<'a> {
 /// Returns how many cells the density floor raised, or the first cell `(i1, i2)` (interior
 /// indices) that held more than the floor and ended the stage with a negative density: it lost
 /// more than its mass in one stage, which no stable step does, so the run must stop there
-/// rather than hide it under the floor. Returns how many cells the
-/// density floor raised. A floored cell keeps the velocity and temperature it had at the start
-/// of the stage.
+/// rather than hide it under the floor. `broken_cells` (`[n1][n2]`) marks every such cell, for
+/// the first-order correction of [`crate::flux::first_order_correction`]. A floored cell
+/// takes the orbit and (at most) the temperature of [`floor_states`].
 #[allow(clippy::too_many_arguments)]
 pub fn stage<const ADIABATIC: bool>(
     mesh: &Mesh,
@@ -57,30 +95,40 @@ pub fn stage<const ADIABATIC: bool>(
     dt: f64,
     a: f64,
     density_floor: f64,
+    broken_cells: &mut [bool],
 ) -> Result<u64, (usize, usize)> {
     let (g1, g2, n1, n2, stride) = (mesh.g1, mesh.g2, mesh.n1, mesh.n2, mesh.stride());
     let b = 1.0 - a;
-    u.par_chunks_mut(stride)
-        .zip(u0.par_chunks(stride))
+    let interior = g1 * stride..(g1 + n1) * stride;
+    u[interior.clone()]
+        .par_chunks_mut(stride)
+        .zip(u0[interior].par_chunks(stride))
+        .zip(broken_cells.par_chunks_mut(n2))
         .enumerate()
-        .filter(|(i, _)| (g1..g1 + n1).contains(i))
-        .map(|(i, (row, row0))| {
-            let ii = i - g1;
+        .map(|(ii, ((row, row0), broken_row))| {
+            let i = g1 + ii;
             let inv_v = 1.0 / mesh.volume[i];
             let (a_lo, a_hi, a2) = (mesh.area1[i], mesh.area1[i + 1], mesh.area2[i]);
             let geometric = (a_hi - a_lo) * inv_v;
             let lower = &flux1[ii * n2..(ii + 1) * n2];
             let upper = &flux1[(ii + 1) * n2..(ii + 2) * n2];
             let side = &flux2[ii * (n2 + 1)..(ii + 1) * (n2 + 1)];
-            let gravity = sources
-                .point_mass
-                .map_or(0.0, |gm| gm / (mesh.centre1[i] * mesh.centre1[i]));
+            let gravity = sources.gravity;
+            let r = mesh.centre1[i];
+            let central = gravity.central / (r * r);
+            let frame = mesh.frame_velocity(i);
             // Potential differences face − centre, for the work done on the mass fluxes.
-            let (dphi_lo, dphi_hi) = sources.point_mass.map_or((0.0, 0.0), |gm| {
-                let centre = -gm / mesh.centre1[i];
+            let omega = mesh.rotation;
+            let centre = gravity.axisymmetric_potential(r, omega);
+            let dphi_lo = gravity.axisymmetric_potential(mesh.face1[i], omega) - centre;
+            let dphi_hi = gravity.axisymmetric_potential(mesh.face1[i + 1], omega) - centre;
+            let tidal = gravity.tidal.as_ref().map(|t| {
                 (
-                    -gm / mesh.face1[i] - centre,
-                    -gm / mesh.face1[i + 1] - centre,
+                    &t.cell[ii * n2..(ii + 1) * n2],
+                    &t.face1[ii * n2..(ii + 2) * n2],
+                    &t.face2[ii * (n2 + 1)..(ii + 1) * (n2 + 1)],
+                    &t.acceleration_r[ii * n2..(ii + 1) * n2],
+                    &t.acceleration_phi[ii * n2..(ii + 1) * n2],
                 )
             });
             let wrow = &w[i * stride..(i + 1) * stride];
@@ -96,39 +144,53 @@ pub fn stage<const ADIABATIC: bool>(
                 };
                 let p = &wrow[j];
                 let tau = sources.tau_phiphi.map_or(0.0, |t| t[i * stride + j]);
+                let (g_r, torque) = tidal.map_or((0.0, 0.0), |(_, _, _, gr, gp)| {
+                    (gr[k], p.density * r * gp[k])
+                });
+                let inertial = p.velocity2 + frame;
                 let d_density = -(a_hi * fu.density - a_lo * fl.density) * inv_v
                     - a2 * (gu.density - gl.density) * inv_v;
                 let d_momentum1 = -(a_hi * (fu.momentum1 - p.pressure)
                     - a_lo * (fl.momentum1 - p.pressure))
                     * inv_v
                     - a2 * (gu.momentum1 - gl.momentum1) * inv_v
-                    + geometric * (p.density * p.velocity2 * p.velocity2 - tau)
-                    - p.density * gravity;
+                    + geometric * (p.density * inertial * inertial - tau)
+                    + p.density * (g_r - central);
                 let d_momentum2 = -(a_hi * fu.momentum2 - a_lo * fl.momentum2) * inv_v
-                    - a2 * (gu.momentum2 - gl.momentum2) * inv_v;
+                    - a2 * (gu.momentum2 - gl.momentum2) * inv_v
+                    + torque;
                 let (c, c0) = (&mut row[j], &row0[j]);
                 c.density = a * c0.density + b * (c.density + dt * d_density);
                 c.momentum1 = a * c0.momentum1 + b * (c.momentum1 + dt * d_momentum1);
                 c.momentum2 = a * c0.momentum2 + b * (c.momentum2 + dt * d_momentum2);
                 if ADIABATIC {
+                    let mut work = a_hi * fu.density * dphi_hi - a_lo * fl.density * dphi_lo;
+                    if let Some((cell, face1, face2, _, _)) = tidal {
+                        let own = cell[k];
+                        work += a_hi * fu.density * (face1[n2 + k] - own)
+                            - a_lo * fl.density * (face1[k] - own)
+                            + a2 * (gu.density * (face2[k + 1] - own)
+                                - gl.density * (face2[k] - own));
+                    }
                     let d_energy = -(a_hi * fu.energy - a_lo * fl.energy) * inv_v
                         - a2 * (gu.energy - gl.energy) * inv_v
-                        - (a_hi * fu.density * dphi_hi - a_lo * fl.density * dphi_lo) * inv_v;
+                        - work * inv_v;
                     c.energy = a * c0.energy + b * (c.energy + dt * d_energy);
                 }
-                if c.density < 0.0 && p.density > density_floor * (1.0 + 1e-9) && broken.is_none() {
+                broken_row[k] = c.density < 0.0 && p.density > density_floor * (1.0 + 1e-9);
+                if broken_row[k] && broken.is_none() {
                     broken = Some((ii, k));
                 }
                 if c.density < density_floor {
                     // A floor cell that dipped below the floor by round-off is not a hit.
                     let hit = c.density < density_floor * (1.0 - 1e-9);
                     let h = mesh.metric2[i];
-                    *c = crate::state::Primitive {
-                        density: density_floor,
-                        pressure: p.pressure * density_floor / p.density,
-                        ..*p
+                    let floor = &sources.floor[i];
+                    *c = Primitive {
+                        pressure: floor.pressure.min(p.pressure * density_floor / p.density),
+                        ..*floor
                     }
-                    .to_conserved(h, sources.gamma);
+                    .to_conserved(h, frame, sources.gamma);
                     if hit {
                         floors += 1;
                     }

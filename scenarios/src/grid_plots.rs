@@ -34,6 +34,10 @@ const VIRIDIS: [(u8, u8, u8); 11] = [
     (0xfd, 0xe7, 0x25),
 ];
 
+/// Colours of overlay curves: red, black, white (visible on viridis; the legend sits on a
+/// light background, so the first two are the ones to use).
+const OVERLAY: [RGBColor; 3] = [RGBColor(230, 30, 30), BLACK, WHITE];
+
 /// Cells whose Σ is NaN.
 const MISSING: RGBColor = RGBColor(190, 190, 190);
 
@@ -221,14 +225,26 @@ fn density_colour(sigma: f64, (lo, hi): (f64, f64)) -> RGBColor {
     }
 }
 
-/// Draws the map and its colour bar on `root`; returns the pixel ranges of the map's
-/// plotting area (for the tests).
+/// A labelled line drawn over a map, in the map's (x, y) code units.
+#[derive(Debug, Clone, Copy)]
+pub struct Curve<'a> {
+    /// The legend entry.
+    pub label: &'a str,
+    /// The points, joined in order.
+    pub points: &'a [(f64, f64)],
+    /// Dashed (true) or solid.
+    pub dashed: bool,
+}
+
+/// Draws the map, its overlays and its colour bar on `root`; returns the pixel ranges of
+/// the map's plotting area (for the tests).
 fn draw_polar_map(
     root: &Area<'_>,
     title: &str,
     r_faces: &[f64],
     n_phi: usize,
     density: &[f64],
+    overlay: &[Curve<'_>],
 ) -> Result<(Range<i32>, Range<i32>), String> {
     let r_out = r_faces[r_faces.len() - 1];
     let scale = log_scale_range(density);
@@ -286,6 +302,33 @@ fn draw_polar_map(
         }
     }
     let pixels = chart.plotting_area().get_pixel_range();
+    for (n, curve) in overlay.iter().enumerate() {
+        let style = OVERLAY[n % OVERLAY.len()].stroke_width(2);
+        let inside = curve
+            .points
+            .iter()
+            .filter(|(x, y)| x.abs() <= r_out && y.abs() <= r_out)
+            .copied();
+        let drawn = if curve.dashed {
+            chart.draw_series(DashedLineSeries::new(inside, 8, 6, style))
+        } else {
+            chart.draw_series(LineSeries::new(inside, style))
+        };
+        drawn
+            .map_err(|e| e.to_string())?
+            .label(curve.label)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+    }
+    if !overlay.is_empty() {
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 15))
+            .draw()
+            .map_err(|e| e.to_string())?;
+    }
 
     // The colour bar, as tall as the map.
     let (lo, hi) = scale;
@@ -332,16 +375,19 @@ fn draw_polar_map(
 /// `density` is row-major [n_r][n_phi] (index i·n_phi + k). Non-positive Σ takes the
 /// lowest colour, NaN is grey, and the plane outside r_faces[0]..r_faces[n_r] stays
 /// white. The axes run from −r_out to r_out with equal aspect.
+///
+/// `overlay` curves (e.g. a Roche lobe) are drawn over the map with a legend.
 pub fn polar_density_map(
     path: &Path,
     title: &str,
     r_faces: &[f64],
     n_phi: usize,
     density: &[f64],
+    overlay: &[Curve<'_>],
 ) -> Result<(), IoError> {
     check_polar(r_faces, n_phi, density).map_err(|e| IoError::new(path, e))?;
     png(path, MAP_SIZE, |root| {
-        draw_polar_map(root, title, r_faces, n_phi, density).map(|_| ())
+        draw_polar_map(root, title, r_faces, n_phi, density, overlay).map(|_| ())
     })
 }
 
@@ -622,6 +668,137 @@ pub fn convergence(
     })
 }
 
+// ---------------------------------------------------------------------------------------
+// Radial profiles on a logarithmic axis
+// ---------------------------------------------------------------------------------------
+
+/// One line of [`log_profiles`].
+#[derive(Debug, Clone, Copy)]
+pub struct Profile<'a> {
+    /// Legend entry.
+    pub label: &'a str,
+    /// Values at the shared radii (non-positive and non-finite values are left out).
+    pub values: &'a [f64],
+}
+
+/// Radial profiles against `radius` on a logarithmic y axis, with labelled vertical
+/// marks (e.g. the disk radius and the 3:1 resonance), each line its own colour.
+pub fn log_profiles(
+    path: &Path,
+    title: &str,
+    y_label: &str,
+    radius: &[f64],
+    profiles: &[Profile<'_>],
+    marks: &[(&str, f64)],
+) -> Result<(), IoError> {
+    let bad = |m: String| IoError::new(path, m);
+    for p in profiles {
+        if p.values.len() != radius.len() {
+            return Err(bad(format!(
+                "profile '{}' has {} values for {} radii",
+                p.label,
+                p.values.len(),
+                radius.len()
+            )));
+        }
+    }
+    // Each profile as runs of consecutive positive, finite values, so a line never bridges
+    // a sign change.
+    let points: Vec<Vec<Vec<(f64, f64)>>> = profiles
+        .iter()
+        .map(|p| {
+            let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+            for (&r, &v) in radius.iter().zip(p.values) {
+                if v.is_finite() && v > 0.0 {
+                    if let Some(run) = runs.last_mut() {
+                        run.push((r, v));
+                    }
+                } else if runs.last().is_some_and(|run| !run.is_empty()) {
+                    runs.push(Vec::new());
+                }
+            }
+            runs.retain(|run| !run.is_empty());
+            runs
+        })
+        .collect();
+    let (lo, hi) = points
+        .iter()
+        .flatten()
+        .flatten()
+        .fold((f64::INFINITY, 0.0f64), |(lo, hi), p| {
+            (lo.min(p.1), hi.max(p.1))
+        });
+    if !(lo.is_finite() && hi > 0.0) {
+        return Err(bad("no positive, finite value to plot".to_string()));
+    }
+    let (y_lo, y_hi) = (lo.max(hi * 1e-8) / 2.0, hi * 2.0);
+    let (x_lo, x_hi) = padded_range(radius.iter().copied(), 0.02)
+        .ok_or_else(|| bad("no finite radius".to_string()))?;
+    png(path, (1000, 700), |root| {
+        let mut chart = ChartBuilder::on(root)
+            .caption(title, ("sans-serif", 22))
+            .margin(15)
+            .x_label_area_size(50)
+            .y_label_area_size(90)
+            .build_cartesian_2d(x_lo..x_hi, (y_lo..y_hi).log_scale())
+            .map_err(|e| e.to_string())?;
+        let span = x_hi - x_lo;
+        chart
+            .configure_mesh()
+            .x_desc("r (code units)")
+            .y_desc(y_label)
+            .x_label_formatter(&|v| tick(*v, span))
+            .y_label_formatter(&|v| format!("{v:.0e}"))
+            .label_style(("sans-serif", 16))
+            .axis_desc_style(("sans-serif", 18))
+            .draw()
+            .map_err(|e| e.to_string())?;
+        let grey = RGBColor(110, 110, 110);
+        for (k, &(label, r)) in marks.iter().enumerate() {
+            let (dash, gap) = [(10, 6), (3, 4), (14, 4)][k % 3];
+            chart
+                .draw_series(DashedLineSeries::new(
+                    [(r, y_lo), (r, y_hi)],
+                    dash,
+                    gap,
+                    grey.stroke_width(2),
+                ))
+                .map_err(|e| e.to_string())?
+                .label(label)
+                .legend(move |(x, y)| {
+                    plotters::element::DashedPathElement::new(
+                        vec![(x, y), (x + 24, y)],
+                        dash,
+                        gap,
+                        grey.stroke_width(2),
+                    )
+                });
+        }
+        for (k, (p, runs)) in profiles.iter().zip(&points).enumerate() {
+            let c = colour(k, profiles.len());
+            for (n, run) in runs.iter().enumerate() {
+                let drawn = chart
+                    .draw_series(LineSeries::new(run.iter().copied(), c.stroke_width(2)))
+                    .map_err(|e| e.to_string())?;
+                if n == 0 {
+                    drawn.label(p.label).legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(2))
+                    });
+                }
+            }
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 15))
+            .draw()
+            .map_err(|e| e.to_string())?;
+        Ok(())
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -644,18 +821,18 @@ mod tests {
         let (n_r, n_phi) = (16, 32);
         let density: Vec<f64> = (0..n_r * n_phi).map(|c| 1.0 + c as f64).collect();
         let path = dir.path().join("map.png");
-        polar_density_map(&path, "map", &faces, n_phi, &density).unwrap();
+        polar_density_map(&path, "map", &faces, n_phi, &density, &[]).unwrap();
         assert!(is_png(&path));
         // Axisymmetric, with zeros and a NaN.
         let mut ring = vec![1.0; n_r];
         ring[0] = 0.0;
         ring[1] = f64::NAN;
         let path = dir.path().join("ring.png");
-        polar_density_map(&path, "ring", &faces, 1, &ring).unwrap();
+        polar_density_map(&path, "ring", &faces, 1, &ring, &[]).unwrap();
         assert!(is_png(&path));
         // No positive value at all.
         let path = dir.path().join("vacuum.png");
-        polar_density_map(&path, "vacuum", &faces, 1, &vec![0.0; n_r]).unwrap();
+        polar_density_map(&path, "vacuum", &faces, 1, &vec![0.0; n_r], &[]).unwrap();
         assert!(is_png(&path));
     }
 
@@ -672,7 +849,7 @@ mod tests {
             (vec![-1.0, 0.5], 1, 1),
             (vec![0.0, f64::NAN], 1, 1),
         ] {
-            let err = polar_density_map(&path, "bad", &faces, n_phi, &vec![1.0; len]);
+            let err = polar_density_map(&path, "bad", &faces, n_phi, &vec![1.0; len], &[]);
             assert!(err.is_err(), "{faces:?} {n_phi} {len}");
         }
         assert!(!path.exists());
@@ -706,7 +883,7 @@ mod tests {
             crate::plots::ensure_font();
             let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
             root.fill(&WHITE).unwrap();
-            let px = draw_polar_map(&root, "quadrant", &faces, 4, &density).unwrap();
+            let px = draw_polar_map(&root, "quadrant", &faces, 4, &density, &[]).unwrap();
             root.present().unwrap();
             px
         };

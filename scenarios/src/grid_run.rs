@@ -3,7 +3,9 @@
 //! Writes `scene.toml`, `snap-NNNN.nc` (primitive fields on the mesh), `series.nc` (mass,
 //! momentum and angular momentum), `summary.json` and PNGs: a Σ map on the (x, y) plane for
 //! polar meshes, numerical-vs-exact profiles for a shock tube, the ring profiles for a
-//! viscous ring.
+//! viscous ring; for a binary, the Σ map in the corotating frame with the Roche lobe, and
+//! the time-averaged α and mode profiles (`alpha.png`, `modes.png`; see
+//! [`crate::binary_analysis`]).
 
 use std::path::Path;
 use std::time::Instant;
@@ -14,9 +16,11 @@ use roche_grid::{Fields, Geometry, Mesh, Simulation};
 use roche_io::{
     AttrValue, Format, GridCoordinates, GridSnapshot, Series, Summary, snapshot_file_name,
 };
-use roche_scene::{Disk, Scene};
+use roche_potential::Binary;
+use roche_scene::{Disk, Gravity, Scene};
 
 use crate::Failure;
+use crate::binary_analysis::{BinaryAnalysis, BinaryFigures, M_MAX, lobe_and_circle};
 use crate::grid_plots::{self, Panel};
 use crate::plots;
 use crate::ring_analysis::{self, RingProfiles};
@@ -42,6 +46,7 @@ pub fn run_grid_scene(
     let mut last: Option<Fields> = None;
     let mut ring_profiles = Vec::new();
     let mut times = Vec::new();
+    let mut analysis = BinaryAnalysis::new(scene, sim.mesh());
     let started = Instant::now();
     let wall = run_loop(
         &mut sim,
@@ -53,7 +58,12 @@ pub fn run_grid_scene(
         },
         progress,
         &mut series,
-        &mut |sim, series| record(sim, series),
+        &mut |sim, series| {
+            record(sim, series);
+            if let Some(a) = analysis.as_mut() {
+                a.sample(sim.time(), &sim.fields());
+            }
+        },
         &mut |sim, k| {
             let fields = sim.fields();
             ring_profiles.push(azimuthal_average(sim.mesh(), &fields.density));
@@ -100,6 +110,12 @@ pub fn run_grid_scene(
         sim.floor_count() as i64,
         "1",
         "cells raised to grid.density_floor, summed over stages",
+    );
+    summary.push(
+        "first_order_corrections",
+        sim.first_order_corrections() as i64,
+        "1",
+        "cells whose stage was redone with first-order HLLC fluxes on their faces after it left them with negative density, summed over stages",
     );
     if sim.is_adiabatic() {
         summary.push(
@@ -155,20 +171,55 @@ pub fn run_grid_scene(
     if let Some(ring) = &ring {
         ring.push_figures(&mut summary);
     }
+    let binary = analysis
+        .as_ref()
+        .and_then(|a| a.finish(&last, &mut summary));
     roche_io::write_summary(&dir.join("summary.json"), &summary).map_err(io)?;
 
     if scene.output.plots {
         let title = format!("{} at t = {:.4}", scene.name, sim.time());
         match mesh.geometry {
             Geometry::Polar => {
+                let overlay = match &scene.gravity {
+                    Gravity::Binary { q, .. } => Binary::new(*q)
+                        .ok()
+                        .map(|b| lobe_and_circle(&b, b.tidal_truncation_paczynski())),
+                    _ => None,
+                };
+                let curves: Vec<grid_plots::Curve<'_>> = overlay
+                    .as_ref()
+                    .map(|(lobe, circle)| {
+                        vec![
+                            grid_plots::Curve {
+                                label: "Roche lobe of the primary",
+                                points: lobe,
+                                dashed: false,
+                            },
+                            grid_plots::Curve {
+                                label: "tidal truncation radius 0.60/(1+q)",
+                                points: circle,
+                                dashed: true,
+                            },
+                        ]
+                    })
+                    .unwrap_or_default();
+                let title = if overlay.is_some() {
+                    format!("{title} (corotating frame, secondary on +x)")
+                } else {
+                    title.clone()
+                };
                 grid_plots::polar_density_map(
                     &dir.join("density.png"),
                     &title,
                     &mesh.face1[mesh.g1..=mesh.g1 + mesh.n1],
                     mesh.n2,
                     &last.density,
+                    &curves,
                 )
                 .map_err(io)?;
+                if let Some(b) = &binary {
+                    binary_plots(dir, scene, b).map_err(io)?;
+                }
                 if let Some(ring) = &ring {
                     plots::ring_profiles(&dir.join("ring.png"), scene, ring).map_err(io)?;
                 }
@@ -203,6 +254,55 @@ pub fn run_grid_scene(
         dir: dir.to_path_buf(),
         summary,
     })
+}
+
+/// `alpha.png` (the three α profiles) and `modes.png` (the m = 1…4 amplitudes) of a binary
+/// run, with the disk radius, the annulus and the binary's radii marked.
+fn binary_plots(dir: &Path, scene: &Scene, b: &BinaryFigures) -> Result<(), roche_io::IoError> {
+    let mut marks = vec![
+        ("annulus, inner edge", b.annulus[0]),
+        ("annulus, outer edge", b.annulus[1]),
+        ("3:1 resonance", b.radii.resonance_31),
+    ];
+    if let Some(r) = b.radii.disk {
+        marks.push(("disk radius", r));
+    }
+    let alpha = &b.alpha;
+    grid_plots::log_profiles(
+        &dir.join("alpha.png"),
+        &format!("{}: window-averaged alpha", scene.name),
+        "alpha",
+        &b.radius,
+        &[
+            grid_plots::Profile {
+                label: "alpha_R (Reynolds stress)",
+                values: &alpha.alpha_reynolds,
+            },
+            grid_plots::Profile {
+                label: "alpha_M (mass flux)",
+                values: &alpha.alpha_mass_flux,
+            },
+            grid_plots::Profile {
+                label: "alpha_J (angular-momentum flux)",
+                values: &alpha.alpha_angular_momentum,
+            },
+        ],
+        &marks,
+    )?;
+    let labels: Vec<String> = (1..=M_MAX.min(4)).map(|m| format!("m = {m}")).collect();
+    let profiles: Vec<grid_plots::Profile<'_>> = labels
+        .iter()
+        .zip(&b.mode_amplitude)
+        .map(|(label, values)| grid_plots::Profile { label, values })
+        .collect();
+    grid_plots::log_profiles(
+        &dir.join("modes.png"),
+        &format!("{}: window-averaged mode amplitudes |c_m|/c_0", scene.name),
+        "A_m",
+        &b.radius,
+        &profiles,
+        &marks,
+    )
 }
 
 /// The exact solution of a shock-tube scene at time `t`, at the cell centres.

@@ -4,6 +4,7 @@
 //! bad arguments, unwritable output), reported before any work starts; 3 a numerical failure
 //! during a run (the last good snapshot is kept).
 
+mod binary_analysis;
 mod diagnostic_validation;
 mod grid_plots;
 mod grid_run;
@@ -14,6 +15,8 @@ mod ring_analysis;
 mod run;
 mod run_loop;
 mod study;
+mod sweep;
+mod sweep_plots;
 mod validate;
 
 use std::path::PathBuf;
@@ -73,6 +76,32 @@ enum Command {
         #[arg(long)]
         threads: Option<usize>,
     },
+    /// Run a scene over every combination of values of some keys, in parallel, and compare.
+    ///
+    /// Variant k runs into DIR/<k>-<key>=<value>[,...]; DIR/sweep.json gathers every
+    /// variant's scalar figures in variant order (and power-law fits of alpha against the
+    /// Mach number where the runs report them). Every variant is validated before any runs.
+    /// Exit 0 if all variants finished, 3 if one failed numerically.
+    Sweep {
+        /// The scene file (TOML).
+        scene: PathBuf,
+        /// A key and its values, e.g. --vary eos.sound_speed=0.05,0.1 (repeatable: the
+        /// variants are every combination, the first --vary varying slowest).
+        #[arg(long = "vary", value_name = "KEY=V1,V2,...", required = true)]
+        vary: Vec<String>,
+        /// Override a scene key in every variant (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+        /// Sweep directory (default: runs/<name>-sweep).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Variants run at once (default: as many as the threads allow, at most all).
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// Worker threads in all, shared among the jobs (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+    },
     /// Describe a run directory or a NetCDF file in words.
     Info {
         /// A run directory or a .nc file.
@@ -111,6 +140,14 @@ fn main() -> ExitCode {
             out,
             ..
         } => validate::validate_command(&names, json.as_deref(), quick, &out),
+        Command::Sweep {
+            scene,
+            vary,
+            set,
+            out,
+            jobs,
+            threads,
+        } => sweep::sweep_command(&scene, &vary, &set, out.as_deref(), jobs, threads),
         Command::Info { path } => info::info_command(&path),
     };
     match result {

@@ -115,11 +115,11 @@ fn missing_required_key_is_named() {
 }
 
 #[test]
-fn unavailable_physics_is_refused_with_the_reason() {
+fn a_binary_for_the_sph_solver_is_refused_with_the_reason() {
     assert_rejected(
         &GOOD.replace("kind = \"point-mass\"", "kind = \"binary\"\nq = 0.2"),
         &[],
-        &["`gravity.kind`", "binary potential is not available"],
+        &["`gravity.kind`", "binary scenes run on the grid"],
     );
 }
 

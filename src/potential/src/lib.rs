@@ -26,6 +26,7 @@
 mod binary;
 mod lagrange;
 pub mod laplace;
+mod lobe;
 mod orbit;
 mod point_mass;
 mod radii;

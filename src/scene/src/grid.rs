@@ -51,6 +51,12 @@ pub struct GridConfig {
     /// energy with it), and counted in `summary.json`.
     #[serde(default = "pressure_floor_default")]
     pub pressure_floor: f64,
+    /// Orbital advection (Masset 2000) on a polar mesh with a central mass (default false):
+    /// the azimuthal transport by the Keplerian motion about the centre, relative to the mesh,
+    /// is done as an exact shift of each ring, so the time step is set by the residual
+    /// velocity and the sound speed.
+    #[serde(default)]
+    pub orbital_advection: bool,
 }
 
 /// The mesh (`[grid.mesh]`).
@@ -133,6 +139,9 @@ pub enum Boundary {
     /// For viscous disks: outflow ghost cells, circular orbits beyond the edge, and no
     /// viscous torque through the edge (Pringle 1981's `ν Σ → 0` inner edge).
     ZeroTorque,
+    /// Gas leaves and none enters: zero-gradient ghost cells with the normal velocity
+    /// turned outward or zero (an accreting inner edge, an open outer edge).
+    Absorbing,
 }
 
 /// The numerical flux.

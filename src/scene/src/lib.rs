@@ -48,6 +48,6 @@ pub use grid::{
 };
 pub use profile::viscous_drift;
 pub use schema::{
-    Disk, Drift, Eos, EosKind, Gravity, Kernel, NetcdfFormat, Output, Run, Scene, Smoothing,
-    SphConfig, Viscosity,
+    Diagnostics, Disk, Drift, Eos, EosKind, Gravity, Kernel, NetcdfFormat, Output, Run, Scene,
+    Smoothing, SphConfig, Stream, Viscosity,
 };

@@ -29,8 +29,14 @@ pub struct Scene {
     /// Selects and configures the grid solver.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub grid: Option<GridConfig>,
+    /// Gas injected through the inner Lagrangian point (`[stream]`; binary scenes).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stream: Option<Stream>,
     /// Run length and snapshot cadence.
     pub run: Run,
+    /// The time-averaged disk diagnostics of a binary run (`[diagnostics]`, optional).
+    #[serde(default)]
+    pub diagnostics: Diagnostics,
     /// Where and how outputs are written.
     #[serde(default)]
     pub output: Output,
@@ -46,14 +52,39 @@ pub enum Gravity {
         #[serde(default = "one")]
         gm: f64,
     },
-    /// A binary with mass ratio `q = M₂ / M₁` in units G(M₁+M₂) = 1, a = 1 (reserved: the
-    /// binary potential is its own issue).
+    /// A circular binary with mass ratio `q = M₂ / M₁`, in units G(M₁+M₂) = 1, a = 1,
+    /// Ω_orb = 1 (grid solver). The mesh is centred on the primary and corotates with the
+    /// binary; the secondary sits at distance 1 on the `φ = 0` axis.
     Binary {
-        /// Mass ratio `M₂ / M₁` (> 0).
+        /// Mass ratio `M₂ / M₁` (in [10⁻³, 20]).
         q: f64,
+        /// The azimuthal orders `m` of the secondary's tidal potential about the primary to
+        /// keep (each in 0..=64), e.g. `[3]` for Heemskerk's (1994) resonant-only run. Absent:
+        /// the whole field in closed form, indirect term included.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        tidal_modes: Option<Vec<usize>>,
     },
     /// No gravity (the grid solver's gas-dynamics tests).
     None {},
+}
+
+/// Mass transfer through L1 (`[stream]`). On the grid it is an inflow sector of the outer
+/// boundary facing the secondary (`|φ| < width/2`), whose ghost cells hold the stream's state
+/// with `v_φ = 0` in the corotating frame (the practice of Ju, Stone & Zhu 2016, REFERENCES
+/// 5.3); the rest of the outer edge lets gas leave and none enter.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Stream {
+    /// Surface density of the inflowing gas (> 0).
+    pub density: f64,
+    /// Inward radial speed of the inflowing gas (> 0), units of `a Ω_orb`.
+    pub speed: f64,
+    /// Full angular width of the inflow sector, degrees (in (0, 90]).
+    pub width_degrees: f64,
+    /// Sound speed of the inflowing gas (`P = Σ c² / γ`) for an adiabatic gas (default
+    /// `eos.sound_speed`); an isothermal gas has the sound speed of the edge.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sound_speed: Option<f64>,
 }
 
 /// The initial disk (`[disk]`).
@@ -218,7 +249,8 @@ pub enum Viscosity {
         #[serde(default)]
         bulk: f64,
     },
-    /// Shakura & Sunyaev (1973): `ν = α c² / Ω_K` (grid solver, point-mass gravity).
+    /// Shakura & Sunyaev (1973): `ν = α c² / Ω_K` (grid solver; `Ω_K` of the point mass, or
+    /// of the primary of a binary).
     Alpha {
         /// `α` (> 0).
         alpha: f64,
@@ -289,6 +321,43 @@ pub struct Run {
     /// Stop with an error if the run needs more steps than this (default 10⁸).
     #[serde(default = "max_steps_default")]
     pub max_steps: u64,
+}
+
+/// Time-averaged disk diagnostics (`[diagnostics]`) of a binary run on a polar mesh: the
+/// three α estimates, the azimuthal modes of Σ and the spiral pitch angle (REFERENCES 3,
+/// 2.4), sampled with the time series and averaged over a window that ends at `run.t_end`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Diagnostics {
+    /// Start of the averaging window, code time (in [0, run.t_end)); default: the last 40 %
+    /// of the run.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub average_from: Option<f64>,
+    /// The disk edge is where the window-averaged `⟨Σ⟩` falls below this fraction of its
+    /// peak (in (0, 1), default 0.01).
+    #[serde(default = "edge_fraction_default")]
+    pub edge_fraction: f64,
+    /// The radii `[r₁, r₂]` over which α, the mode powers and the pitch angle are reported;
+    /// default `[0.5, 0.9]` × the measured disk radius (the outer disk).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub annulus: Option<[f64; 2]>,
+}
+
+impl Default for Diagnostics {
+    fn default() -> Self {
+        Self {
+            average_from: None,
+            edge_fraction: edge_fraction_default(),
+            annulus: None,
+        }
+    }
+}
+
+impl Diagnostics {
+    /// The start of the averaging window of a run to `t_end`.
+    pub fn window_start(&self, t_end: f64) -> f64 {
+        self.average_from.unwrap_or(0.6 * t_end)
+    }
 }
 
 /// NetCDF flavour of the snapshots.
@@ -364,6 +433,9 @@ impl Scene {
     }
 }
 
+fn edge_fraction_default() -> f64 {
+    0.01
+}
 fn one() -> f64 {
     1.0
 }

@@ -67,15 +67,21 @@ impl Scene {
 
         match self.gravity {
             Gravity::PointMass { gm } => c.positive("gravity.gm", gm),
-            Gravity::Binary { q } => c.require(
-                false,
-                "gravity.kind",
-                &format!("\"binary\" (q = {q})"),
-                "\"point-mass\" or \"none\": the binary potential is not available in this version",
-            ),
+            Gravity::Binary { q, ref tidal_modes } => {
+                c.within("gravity.q", q, 1e-3, true, 20.0, "in [0.001, 20]");
+                if let Some(modes) = tidal_modes {
+                    c.require(
+                        !modes.is_empty() && modes.iter().all(|&m| m <= 64),
+                        "gravity.tidal_modes",
+                        &format!("{modes:?}"),
+                        "a non-empty list of orders m in 0..=64 (omit the key for the whole field)",
+                    );
+                }
+            }
             Gravity::None {} => {}
         }
         self.check_disk(&mut c);
+        self.check_stream(&mut c);
         self.check_eos(&mut c);
         self.check_viscosity(&mut c);
 
@@ -104,6 +110,29 @@ impl Scene {
         );
 
         c.positive("run.t_end", self.run.t_end);
+        let d = &self.diagnostics;
+        if let Some(t0) = d.average_from {
+            c.require(
+                t0.is_finite() && (0.0..self.run.t_end).contains(&t0),
+                "diagnostics.average_from",
+                &t0.to_string(),
+                &format!("a time in [0, run.t_end = {})", self.run.t_end),
+            );
+        }
+        c.require(
+            d.edge_fraction > 0.0 && d.edge_fraction < 1.0,
+            "diagnostics.edge_fraction",
+            &d.edge_fraction.to_string(),
+            "a number in (0, 1)",
+        );
+        if let Some([r1, r2]) = d.annulus {
+            c.require(
+                r1 > 0.0 && r2 > r1 && r2.is_finite(),
+                "diagnostics.annulus",
+                &format!("[{r1}, {r2}]"),
+                "[r1, r2] with 0 < r1 < r2",
+            );
+        }
         c.within_usize("run.snapshots", self.run.snapshots, 1, 100_000);
         c.require(
             self.run.max_steps >= 1,
@@ -124,6 +153,38 @@ impl Scene {
 }
 
 impl Scene {
+    fn check_stream(&self, c: &mut Checker) {
+        let Some(stream) = &self.stream else {
+            return;
+        };
+        c.require(
+            matches!(self.gravity, Gravity::Binary { .. }),
+            "stream",
+            "[stream]",
+            "a binary (gravity.kind = \"binary\"): the stream enters through L1",
+        );
+        c.positive("stream.density", stream.density);
+        c.positive("stream.speed", stream.speed);
+        c.within(
+            "stream.width_degrees",
+            stream.width_degrees,
+            0.0,
+            false,
+            90.0,
+            "in (0, 90]",
+        );
+        if let Some(cs) = stream.sound_speed {
+            c.positive("stream.sound_speed", cs);
+        }
+        c.require(
+            self.eos.kind != EosKind::Adiabatic
+                || stream.sound_speed.or(self.eos.sound_speed).is_some(),
+            "stream.sound_speed",
+            "(absent)",
+            "a sound speed > 0 for an adiabatic stream (here or eos.sound_speed)",
+        );
+    }
+
     fn check_disk(&self, c: &mut Checker) {
         match self.disk {
             Disk::GaussianRing {
@@ -165,10 +226,10 @@ impl Scene {
                 c.within("disk.index", index, -10.0, true, 10.0, "in [-10, 10]");
             }
             Disk::Empty {} => c.require(
-                false,
+                self.stream.is_some() && self.grid.is_some(),
                 "disk.profile",
                 "\"empty\"",
-                "a profile with gas: an empty disk needs mass injection, which is not available in this version",
+                "a profile with gas, unless a [stream] feeds a grid run (an empty disk needs mass injection)",
             ),
             Disk::Uniform {
                 density,
@@ -269,10 +330,13 @@ impl Scene {
                 c.within("viscosity.bulk", bulk, 0.0, true, 10.0, "in [0, 10]");
                 c.within("viscosity.alpha", alpha, 0.0, false, 10.0, "in (0, 10]");
                 c.require(
-                    matches!(self.gravity, Gravity::PointMass { .. }),
+                    matches!(
+                        self.gravity,
+                        Gravity::PointMass { .. } | Gravity::Binary { .. }
+                    ),
                     "viscosity.kind",
                     "\"alpha\"",
-                    "a point-mass gravity for alpha (nu = alpha c^2 / Omega_K needs Omega_K)",
+                    "a point-mass or binary gravity for alpha (nu = alpha c^2 / Omega_K needs Omega_K)",
                 );
             }
             Viscosity::None {} => {}
@@ -297,7 +361,7 @@ impl Scene {
             matches!(self.gravity, Gravity::PointMass { .. }),
             "gravity.kind",
             "\"none\"",
-            "\"point-mass\" for the SPH solver (its disks orbit a star)",
+            "\"point-mass\" for the SPH solver (binary scenes run on the grid in this version)",
         );
         c.require(
             matches!(
@@ -439,11 +503,46 @@ impl Scene {
             "true for the grid solver (a Godunov scheme needs a pressure; a cold disk takes a small sound_speed)",
         );
         c.require(
-            !disk_profile || matches!(self.gravity, Gravity::PointMass { .. }),
+            !disk_profile
+                || matches!(
+                    self.gravity,
+                    Gravity::PointMass { .. } | Gravity::Binary { .. }
+                ),
             "gravity.kind",
             "\"none\"",
-            "\"point-mass\" for a disk profile (a disk needs something to orbit)",
+            "\"point-mass\" or \"binary\" for a disk profile (a disk needs something to orbit)",
         );
+        if let (Gravity::Binary { .. }, MeshConfig::Polar { r_out, .. }) =
+            (&self.gravity, &grid.mesh)
+        {
+            c.require(
+                *r_out < 1.0,
+                "grid.mesh.r_out",
+                &r_out.to_string(),
+                "< 1 for a binary (the mesh is centred on the primary; the secondary is at distance 1)",
+            );
+        }
+        if let (Some(_), MeshConfig::Polar { outer, .. }) = (&self.stream, &grid.mesh) {
+            c.require(
+                matches!(outer, Boundary::Absorbing | Boundary::Outflow),
+                "grid.mesh.outer",
+                &format!("{outer:?}"),
+                "\"absorbing\" or \"outflow\" with a [stream] (the stream enters through the outer edge)",
+            );
+        }
+        if grid.orbital_advection {
+            let spins = matches!(grid.mesh, MeshConfig::Polar { n_phi, .. } if n_phi > 1);
+            c.require(
+                spins
+                    && matches!(
+                        self.gravity,
+                        Gravity::PointMass { .. } | Gravity::Binary { .. }
+                    ),
+                "grid.orbital_advection",
+                "true",
+                "false unless the mesh is polar with n_phi > 1 and the gravity has a central mass",
+            );
+        }
         match self.viscosity {
             Viscosity::SphLinear { .. } | Viscosity::Monaghan { .. } => c.require(
                 false,
@@ -634,7 +733,10 @@ snapshots = 8
         )
         .unwrap_err()
         .to_string();
-        assert!(e.contains("binary potential is not available"), "{e}");
+        assert!(
+            e.contains("`gravity.kind`") && e.contains("binary scenes run on the grid"),
+            "{e}"
+        );
         let text = RING.replace(
             "sound_speed = 0.2",
             "sound_speed = 0.2\nkind = \"adiabatic\"\ngamma = 1.4",

@@ -1,0 +1,556 @@
+//! The time-averaged diagnostics of a disk in a binary on the polar grid: the three α
+//! estimates (REFERENCES 3), the azimuthal modes of Σ and the pitch angle of the m = 2
+//! spiral (REFERENCES 2.4), the disk radius beside the binary's radii (4.1), the disk
+//! eccentricity (4.5), and whether the run reached a quasi-steady state with a pattern
+//! stationary in the binary frame.
+//!
+//! The run feeds [`BinaryAnalysis::sample`] at every time-series sample (about 200 per run,
+//! evenly spaced in time); samples inside the window `[diagnostics.average_from, t_end]` are
+//! averaged with equal weights (the trapezoidal rule of the α accumulator for the α
+//! moments). The annulus of the reported figures is `diagnostics.annulus`, or the outer disk `[0.5, 0.9] r_d` with `r_d`
+//! the radius where the window-averaged `⟨Σ⟩` falls to `diagnostics.edge_fraction` of its
+//! peak.
+
+use std::f64::consts::PI;
+use std::ops::Range;
+
+use num_complex::Complex64;
+use roche_diagnostics::alpha::{binary_tidal_phi_derivative, tidal_field_phi_derivative};
+use roche_diagnostics::{
+    AlphaAccumulator, AlphaProfiles, AlphaSettings, AzimuthalFourier, DiskRadii, ModeSpectrum,
+    PolarFields, PolarMesh, SoundSpeed, Winding, fit_log_spiral, polar_disc_eccentricity,
+    unwrap_phase, wkb_tan_pitch_keplerian,
+};
+use roche_grid::{Fields, Mesh};
+use roche_io::Summary;
+use roche_potential::{Binary, TidalField};
+use roche_scene::{Gravity, Scene};
+
+/// Highest azimuthal order measured.
+pub(crate) const M_MAX: usize = 8;
+
+/// A quasi-steady window: the disk mass and the m = 2 strength of the annulus change by
+/// less than this fraction between the window's halves.
+const STEADY_CHANGE: f64 = 0.1;
+
+/// The samples of one run and what they add up to.
+pub(crate) struct BinaryAnalysis {
+    binary: Binary,
+    mesh: PolarMesh,
+    rotation: f64,
+    window: (f64, f64),
+    edge_fraction: f64,
+    annulus: Option<[f64; 2]>,
+    torque: Vec<f64>,
+    alpha: AlphaAccumulator,
+    fourier: AzimuthalFourier,
+    times: Vec<f64>,
+    spectra: Vec<ModeSpectrum>,
+    inertial: Vec<f64>,
+    c2: Vec<f64>,
+}
+
+/// What [`BinaryAnalysis::finish`] measured.
+pub(crate) struct BinaryFigures {
+    /// The window-averaged α profiles.
+    pub alpha: AlphaProfiles,
+    /// Cell centres of the rings.
+    pub radius: Vec<f64>,
+    /// Window-averaged `A_m(r) = ⟨|c_m|²⟩^{1/2} / ⟨c_0⟩` for m = 1…M_MAX (`[m − 1][ring]`).
+    pub mode_amplitude: Vec<Vec<f64>>,
+    /// The disk radius and the binary's radii.
+    pub radii: DiskRadii,
+    /// The annulus used.
+    pub annulus: [f64; 2],
+}
+
+impl BinaryAnalysis {
+    /// The analysis of a binary scene on `mesh`, or `None` for another scene (or an
+    /// axisymmetric mesh).
+    pub fn new(scene: &Scene, mesh: &Mesh) -> Option<Self> {
+        let Gravity::Binary { q, tidal_modes } = &scene.gravity else {
+            return None;
+        };
+        if mesh.n2 < 2 * M_MAX + 2 {
+            return None;
+        }
+        let binary = Binary::new(*q).ok()?;
+        let edges = mesh.face1[mesh.g1..=mesh.g1 + mesh.n1].to_vec();
+        let centres = mesh.centre1[mesh.interior1()].to_vec();
+        let polar = PolarMesh::new(centres, edges, mesh.n2);
+        let torque = match tidal_modes {
+            Some(keep) => tidal_field_phi_derivative(
+                &TidalField::new(&binary, keep.iter().copied()),
+                &polar,
+                0.0,
+            ),
+            None => binary_tidal_phi_derivative(&binary, &polar, 0.0),
+        };
+        let t_end = scene.run.t_end;
+        let window = (scene.diagnostics.window_start(t_end), t_end);
+        Some(Self {
+            alpha: AlphaAccumulator::new(polar.clone()).with_window(window.0, window.1),
+            fourier: AzimuthalFourier::with_m_max(mesh.n2, M_MAX),
+            binary,
+            mesh: polar,
+            rotation: mesh.rotation,
+            window,
+            edge_fraction: scene.diagnostics.edge_fraction,
+            annulus: scene.diagnostics.annulus,
+            torque,
+            times: Vec::new(),
+            spectra: Vec::new(),
+            inertial: vec![0.0; mesh.cells()],
+            c2: vec![0.0; mesh.cells()],
+        })
+    }
+
+    /// Adds the state at `time` if it lies in the window.
+    pub fn sample(&mut self, time: f64, fields: &Fields) {
+        if !self.alpha.in_window(time) || self.times.last().is_some_and(|&t| t >= time) {
+            return;
+        }
+        let n_phi = self.mesh.n_phi();
+        for (i, &r) in self.mesh.centres().iter().enumerate() {
+            for k in i * n_phi..(i + 1) * n_phi {
+                self.inertial[k] = fields.velocity2[k] + self.rotation * r;
+                self.c2[k] = fields.pressure[k] / fields.density[k];
+            }
+        }
+        self.alpha.add(
+            time,
+            &PolarFields {
+                sigma: &fields.density,
+                v_r: &fields.velocity1,
+                v_phi: &self.inertial,
+                sound_speed: SoundSpeed::SquaredPerCell(&self.c2),
+                potential_phi_derivative: Some(&self.torque),
+            },
+        );
+        self.times.push(time);
+        self.spectra.push(self.fourier.spectrum(&fields.density));
+    }
+
+    /// The window's averages, and the figures they give in `summary`; `last` is the final
+    /// state (for the eccentricity). `None` if the window holds fewer than two samples.
+    pub fn finish(&self, last: &Fields, summary: &mut Summary) -> Option<BinaryFigures> {
+        let settings = AlphaSettings {
+            gm: self.binary.m1(),
+            zero_torque_radius: Some(self.mesh.edges()[0]),
+        };
+        let alpha = self.alpha.profiles(&settings)?;
+        if self.spectra.len() < 2 {
+            return None;
+        }
+        let radius = self.mesh.centres().to_vec();
+        let edges = self.mesh.edges();
+        let n_r = radius.len();
+        let samples = self.spectra.len() as f64;
+
+        // Window means of c_m and of |c_m|².
+        let mut mean = vec![[Complex64::new(0.0, 0.0); M_MAX + 1]; n_r];
+        let mut power = vec![[0.0; M_MAX + 1]; n_r];
+        for s in &self.spectra {
+            for i in 0..n_r {
+                for (m, c) in s.row(i).iter().enumerate() {
+                    mean[i][m] += c / samples;
+                    power[i][m] += c.norm_sqr() / samples;
+                }
+            }
+        }
+        let mode_amplitude: Vec<Vec<f64>> = (1..=M_MAX)
+            .map(|m| {
+                (0..n_r)
+                    .map(|i| power[i][m].sqrt() / mean[i][0].re)
+                    .collect()
+            })
+            .collect();
+
+        let radii = DiskRadii::new(&self.binary, &radius, &alpha.sigma, self.edge_fraction);
+        let disk = radii.disk.unwrap_or(edges[n_r]);
+        let annulus = self.annulus.unwrap_or([0.5 * disk, 0.9 * disk]);
+        let rows = rows_within(&radius, annulus);
+        let inner_rows = rows_within(&radius, [0.2 * disk, 0.4 * disk]);
+
+        summary.push(
+            "averaging_window",
+            vec![self.window.0, self.window.1],
+            "T",
+            "the window [t0, t1] the diagnostics average over (diagnostics.average_from to run.t_end)",
+        );
+        summary.push(
+            "averaging_samples",
+            self.spectra.len() as i64,
+            "1",
+            "states averaged in the window (the time-series samples inside it)",
+        );
+        push_radii(summary, &radii, annulus);
+        if rows.is_empty() {
+            return Some(BinaryFigures {
+                alpha,
+                radius,
+                mode_amplitude,
+                radii,
+                annulus,
+            });
+        }
+
+        // Quasi-steady: the disk mass and the outer m = 2 strength in the window's halves.
+        let disk_rows = 0..rows.end;
+        let history: Vec<(f64, f64, f64)> = self
+            .spectra
+            .iter()
+            .map(|s| {
+                let mass = s.global_mode(edges, disk_rows.clone(), 1).mass;
+                let m2 = s.global_mode(edges, rows.clone(), 2);
+                (mass, m2.strength, m2.phase)
+            })
+            .collect();
+        let half = history.len() / 2;
+        let change = |f: fn(&(f64, f64, f64)) -> f64| {
+            let a = history[..half].iter().map(f).sum::<f64>() / half as f64;
+            let b = history[half..].iter().map(f).sum::<f64>() / (history.len() - half) as f64;
+            (b - a).abs() / a.abs().max(f64::MIN_POSITIVE)
+        };
+        let mass_change = change(|h| h.0);
+        let m2_change = change(|h| h.1);
+        summary.push(
+            "disk_mass_change",
+            mass_change,
+            "1",
+            "|<M>_2nd half - <M>_1st half| / <M>_1st half of the window, M the mass inside the annulus's edge",
+        );
+        summary.push(
+            "m2_strength_change",
+            m2_change,
+            "1",
+            "the same for the annulus's global m = 2 strength A_2",
+        );
+        summary.push(
+            "quasi_steady",
+            if mass_change < STEADY_CHANGE && m2_change < STEADY_CHANGE {
+                "yes"
+            } else {
+                "no"
+            },
+            "",
+            "whether both changes are below 0.1",
+        );
+        // The pattern's drift in the binary frame: a straight-line fit of the unwrapped
+        // m = 2 crest longitude against time.
+        let phases: Vec<f64> = history.iter().map(|h| h.2).collect();
+        let unwrapped = unwrap_phase(&phases, 2);
+        let (slope, rms) = line_fit(&self.times, &unwrapped);
+        let duration = self.times[self.times.len() - 1] - self.times[0];
+        summary.push(
+            "m2_pattern_drift_degrees",
+            (slope * duration).to_degrees(),
+            "deg",
+            "change of the annulus's m = 2 crest longitude over the window (straight-line fit; 0 for a pattern stationary in the binary frame)",
+        );
+        summary.push(
+            "m2_pattern_scatter_degrees",
+            rms.to_degrees(),
+            "deg",
+            "rms scatter of the m = 2 crest longitude about that fit",
+        );
+
+        // Which order dominates the non-axisymmetric power of the annulus.
+        let band: Vec<f64> = (1..=M_MAX)
+            .map(|m| {
+                rows.clone()
+                    .map(|i| power[i][m] / (mean[i][0].re * mean[i][0].re))
+                    .sum::<f64>()
+            })
+            .collect();
+        let total: f64 = band.iter().sum();
+        let dominant = (0..M_MAX)
+            .max_by(|&a, &b| band[a].total_cmp(&band[b]))
+            .map_or(0, |k| k + 1);
+        summary.push(
+            "dominant_mode",
+            dominant as i64,
+            "1",
+            "the m in 1..8 with the most window-averaged power <|c_m|^2>/<c_0>^2 in the annulus",
+        );
+        summary.push(
+            "m2_power_fraction",
+            band[1] / total,
+            "1",
+            "the m = 2 share of that non-axisymmetric power",
+        );
+        summary.push(
+            "mode_power_outer",
+            band.iter()
+                .map(|b| b / rows.len() as f64)
+                .collect::<Vec<_>>(),
+            "1",
+            "ring-mean <|c_m|^2>/<c_0>^2 in the annulus for m = 1..8",
+        );
+
+        // The m = 2 spiral: its crest longitude from the window-mean c_2, fitted by a
+        // logarithmic spiral over the annulus.
+        let crest: Vec<f64> = rows.clone().map(|i| -mean[i][2].arg() / 2.0).collect();
+        let fit = (rows.len() >= 3).then(|| fit_log_spiral(&radius[rows.clone()], &crest, 2));
+        let r_mid = (annulus[0] * annulus[1]).sqrt();
+        let i_mid = (0..n_r)
+            .min_by(|&a, &b| {
+                (radius[a] - r_mid)
+                    .abs()
+                    .total_cmp(&(radius[b] - r_mid).abs())
+            })
+            .unwrap_or(0);
+        let c_mid = (alpha.pressure[i_mid] / alpha.sigma[i_mid]).sqrt();
+        let v_k = (self.binary.m1() / radius[i_mid]).sqrt();
+        summary.push(
+            "mach_number",
+            v_k / c_mid,
+            "1",
+            "v_K / c at the annulus's mid radius (geometric mean of its edges), c^2 = <P>/<Sigma>",
+        );
+        if let Some(fit) = fit {
+            summary.push(
+                "pitch_angle_degrees",
+                fit.pitch.pitch.to_degrees(),
+                "deg",
+                "pitch angle of the m = 2 spiral: log-spiral fit of the window-mean crest longitude over the annulus",
+            );
+            summary.push(
+                "spiral_winding",
+                match fit.pitch.winding {
+                    Winding::Trailing => "trailing",
+                    Winding::Leading => "leading",
+                    Winding::Radial => "radial",
+                },
+                "",
+                "sense of the m = 2 spiral in the prograde disk",
+            );
+            summary.push(
+                "pitch_fit_rms_degrees",
+                fit.rms_residual.to_degrees(),
+                "deg",
+                "rms residual of the crest longitude about the log-spiral fit",
+            );
+        }
+        if let Some(tan) = wkb_tan_pitch_keplerian(2, self.binary.m1(), radius[i_mid], c_mid, 1.0) {
+            summary.push(
+                "pitch_angle_wkb_degrees",
+                tan.atan().to_degrees(),
+                "deg",
+                "linear WKB pitch angle of an m = 2 wave with pattern speed Omega_orb at the mid radius (REFERENCES 2.4)",
+            );
+        }
+
+        // α over the annulus, and α_M further in.
+        let ring_mean = |v: &[f64], rows: &Range<usize>| {
+            rows.clone().map(|i| v[i]).sum::<f64>() / rows.len().max(1) as f64
+        };
+        for (name, values, what) in [
+            (
+                "alpha_reynolds",
+                &alpha.alpha_reynolds,
+                "Reynolds alpha <Sigma dv_r dv_phi>/<Sigma c^2>",
+            ),
+            (
+                "alpha_mass_flux",
+                &alpha.alpha_mass_flux,
+                "mass-flux alpha Mdot Omega / (3 pi <Sigma> c^2) with the zero-torque factor",
+            ),
+            (
+                "alpha_angular_momentum",
+                &alpha.alpha_angular_momentum,
+                "angular-momentum-flux alpha (transport flux against the tidal torque, REFERENCES 3)",
+            ),
+        ] {
+            summary.push(
+                name,
+                ring_mean(values, &rows),
+                "1",
+                format!("ring mean over the annulus of the window-averaged {what}"),
+            );
+        }
+        if !inner_rows.is_empty() {
+            summary.push(
+                "alpha_mass_flux_inner",
+                ring_mean(&alpha.alpha_mass_flux, &inner_rows),
+                "1",
+                "the same alpha_M over [0.2, 0.4] x the disk radius",
+            );
+        }
+        summary.push(
+            "mass_inflow_rate",
+            ring_mean(&alpha.mass_flux, &rows),
+            "M T-1",
+            "ring mean over the annulus of the window-averaged Mdot = -(closed integral of Sigma v_r r dphi) (> 0 inflow)",
+        );
+        summary.push(
+            "profile_radius",
+            radius.clone(),
+            "L",
+            "ring radii of the profiles below",
+        );
+        summary.push(
+            "alpha_reynolds_profile",
+            alpha.alpha_reynolds.clone(),
+            "1",
+            "window-averaged alpha_R per ring",
+        );
+        summary.push(
+            "alpha_mass_flux_profile",
+            alpha.alpha_mass_flux.clone(),
+            "1",
+            "window-averaged alpha_M per ring",
+        );
+        summary.push(
+            "alpha_angular_momentum_profile",
+            alpha.alpha_angular_momentum.clone(),
+            "1",
+            "window-averaged alpha_J per ring",
+        );
+        summary.push(
+            "surface_density_profile",
+            alpha.sigma.clone(),
+            "M L-2",
+            "window-averaged <Sigma> per ring",
+        );
+
+        // Eccentricity of the final disk inside its edge: from the cells' orbits, and from
+        // the m = 1 mode.
+        let n_phi = self.mesh.n_phi();
+        let cells = disk_rows.end * n_phi;
+        let inertial: Vec<f64> = (0..cells)
+            .map(|k| last.velocity2[k] + self.rotation * radius[k / n_phi])
+            .collect();
+        let e = polar_disc_eccentricity(
+            self.binary.m1(),
+            &radius[disk_rows.clone()],
+            &edges[..=disk_rows.end],
+            &last.density[..cells],
+            &last.velocity1[..cells],
+            &inertial,
+        );
+        summary.push(
+            "disc_eccentricity",
+            e.eccentricity,
+            "1",
+            "mass-weighted eccentricity vector of the final disk inside the annulus's edge (REFERENCES 4.5)",
+        );
+        if let Some(last_spectrum) = self.spectra.last() {
+            summary.push(
+                "m1_strength",
+                last_spectrum.global_mode(edges, disk_rows, 1).strength,
+                "1",
+                "global m = 1 strength A_1 of the final disk inside the annulus's edge",
+            );
+        }
+        Some(BinaryFigures {
+            alpha,
+            radius,
+            mode_amplitude,
+            radii,
+            annulus,
+        })
+    }
+}
+
+fn push_radii(summary: &mut Summary, radii: &DiskRadii, outer: [f64; 2]) {
+    if let Some(r) = radii.disk {
+        summary.push(
+            "disk_radius",
+            r,
+            "L",
+            "where the window-averaged <Sigma> falls to diagnostics.edge_fraction of its peak",
+        );
+    }
+    summary.push(
+        "resonance_radius_31",
+        radii.resonance_31,
+        "L",
+        "the 3:1 resonance radius",
+    );
+    summary.push(
+        "truncation_radius_paczynski",
+        radii.truncation_paczynski,
+        "L",
+        "Paczynski's tidal truncation radius 0.60/(1+q)",
+    );
+    summary.push(
+        "truncation_radius_lobe",
+        radii.truncation_lobe,
+        "L",
+        "the truncation radius 0.9 R_L1",
+    );
+    summary.push(
+        "annulus",
+        vec![outer[0], outer[1]],
+        "L",
+        "the annulus the alpha, mode and pitch figures average over (diagnostics.annulus, default [0.5, 0.9] x the disk radius: the outer disk)",
+    );
+}
+
+/// The rows whose centres lie in `[r1, r2]`.
+fn rows_within(radius: &[f64], [r1, r2]: [f64; 2]) -> Range<usize> {
+    let start = radius.iter().position(|&r| r >= r1).unwrap_or(radius.len());
+    let end = radius
+        .iter()
+        .rposition(|&r| r <= r2)
+        .map_or(start, |e| e + 1);
+    start..end.max(start)
+}
+
+/// Least-squares slope of `y(x)` and the rms residual.
+fn line_fit(x: &[f64], y: &[f64]) -> (f64, f64) {
+    let n = x.len() as f64;
+    let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
+    let sxx: f64 = x.iter().map(|a| (a - mx) * (a - mx)).sum();
+    let sxy: f64 = x.iter().zip(y).map(|(a, b)| (a - mx) * (b - my)).sum();
+    let slope = if sxx > 0.0 { sxy / sxx } else { 0.0 };
+    let rms = (x
+        .iter()
+        .zip(y)
+        .map(|(a, b)| (b - my - slope * (a - mx)).powi(2))
+        .sum::<f64>()
+        / n)
+        .sqrt();
+    (slope, rms)
+}
+
+/// A line on the (x, y) plane.
+pub(crate) type Polyline = Vec<(f64, f64)>;
+
+/// The Roche lobe and a circle of radius `r` as map overlays.
+pub(crate) fn lobe_and_circle(binary: &Binary, r: f64) -> (Polyline, Polyline) {
+    let mut lobe: Polyline = binary
+        .roche_lobe_outline(360)
+        .into_iter()
+        .map(|[x, y]| (x, y))
+        .collect();
+    lobe.push(lobe[0]);
+    let circle = (0..=240)
+        .map(|k| {
+            let (s, c) = (2.0 * PI * k as f64 / 240.0).sin_cos();
+            (r * c, r * s)
+        })
+        .collect();
+    (lobe, circle)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rows_within_picks_the_centres_inside() {
+        let r = [0.1, 0.2, 0.3, 0.4, 0.5];
+        assert_eq!(rows_within(&r, [0.15, 0.4]), 1..4);
+        assert_eq!(rows_within(&r, [0.6, 0.9]), 5..5);
+    }
+
+    #[test]
+    fn line_fit_recovers_a_line() {
+        let x = [0.0, 1.0, 2.0, 3.0];
+        let y: Vec<f64> = x.iter().map(|t| 0.5 - 0.25 * t).collect();
+        let (slope, rms) = line_fit(&x, &y);
+        assert!((slope + 0.25).abs() < 1e-14 && rms < 1e-14);
+    }
+}
