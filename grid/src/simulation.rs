@@ -168,6 +168,10 @@ pub struct Simulation {
     steps: u64,
     floors: u64,
     pressure_floors: u64,
+    floor_rows: Vec<u64>,
+    stage_floor_rows: Vec<u64>,
+    pressure_floor_rows: Vec<u64>,
+    correction_rows: Vec<u64>,
 }
 
 fn passes<R: RiemannSolver, L: Limiter>(adiabatic: bool) -> (FluxPass1, FluxPass2) {
@@ -398,6 +402,7 @@ impl Simulation {
             Riemann::Exact => passes_for::<Exact>(&scheme, adiabatic),
         };
         let energy_gamma = adiabatic.then_some(gamma);
+        let mesh_rows = mesh.n1;
         let u: Vec<Conserved> = (0..mesh.len())
             .map(|k| {
                 let i = k / mesh.stride();
@@ -435,6 +440,10 @@ impl Simulation {
             steps: 0,
             floors: 0,
             pressure_floors: 0,
+            floor_rows: vec![0; mesh_rows],
+            stage_floor_rows: vec![0; mesh_rows],
+            pressure_floor_rows: vec![0; mesh_rows],
+            correction_rows: vec![0; mesh_rows],
         };
         sim.primitives();
         sim.next_rate = sim.rate().map_err(|f| SetupError {
@@ -476,6 +485,16 @@ impl Simulation {
     /// How many cells the first-order flux correction rescued so far (cells × stages).
     pub fn first_order_corrections(&self) -> u64 {
         self.corrections
+    }
+
+    /// Where the floors and corrections fired: per interior row (direction 1), the density
+    /// floor hits, the pressure floor hits and the first-order corrections so far.
+    pub fn hits_by_row(&self) -> (&[u64], &[u64], &[u64]) {
+        (
+            &self.floor_rows,
+            &self.pressure_floor_rows,
+            &self.correction_rows,
+        )
     }
 
     /// How many times the pressure floor raised a cell so far (cells × stages; adiabatic).
@@ -608,6 +627,7 @@ impl Simulation {
             a,
             self.scheme.density_floor,
             &mut self.broken,
+            &mut self.stage_floor_rows,
         );
         // Each round corrects the cells the last one left negative (a corrected face also
         // changes its neighbour), a few rounds at most.
@@ -635,6 +655,13 @@ impl Simulation {
                 &mut self.face1,
                 &mut self.face2,
             );
+            for (row, cells) in self
+                .correction_rows
+                .iter_mut()
+                .zip(self.broken.chunks(self.mesh.n2))
+            {
+                *row += cells.iter().filter(|&&b| b).count() as u64;
+            }
             let input = if a != 0.0 { &self.u_stage } else { &self.u0 };
             self.u.copy_from_slice(input);
             result = update(
@@ -649,11 +676,15 @@ impl Simulation {
                 a,
                 self.scheme.density_floor,
                 &mut self.broken,
+                &mut self.stage_floor_rows,
             );
         }
         match result {
             Ok(floors) => {
                 self.floors += floors;
+                for (total, stage) in self.floor_rows.iter_mut().zip(&self.stage_floor_rows) {
+                    *total += stage;
+                }
                 Ok(())
             }
             Err((i1, i2)) => {
@@ -684,13 +715,14 @@ impl Simulation {
             Thermo::Adiabatic { .. } => &[],
         };
         let adiabatic = self.thermo.is_adiabatic();
-        let floored: u64 = self
-            .w
+        let interior = g1 * stride..(g1 + n1) * stride;
+        let floored: u64 = self.w[interior.clone()]
             .par_chunks_mut(stride)
-            .zip(self.u.par_chunks_mut(stride))
+            .zip(self.u[interior].par_chunks_mut(stride))
+            .zip(self.pressure_floor_rows.par_iter_mut())
             .enumerate()
-            .filter(|(i, _)| (g1..g1 + n1).contains(i))
-            .map(|(i, (w_row, u_row))| {
+            .map(|(ii, ((w_row, u_row), row_hits))| {
+                let i = g1 + ii;
                 let (h, frame) = (mesh.metric2[i], mesh.frame_velocity(i));
                 let mut floored = 0;
                 for j in mesh.interior2() {
@@ -706,6 +738,7 @@ impl Simulation {
                         u_row[j].to_primitive::<false>(h, frame, 0.0, cell[i])
                     };
                 }
+                *row_hits += floored;
                 floored
             })
             .sum();

@@ -80,7 +80,8 @@ pub fn floor_states(
 /// Returns how many cells the density floor raised, or the first cell `(i1, i2)` (interior
 /// indices) that held more than the floor and ended the stage with a negative density: it lost
 /// more than its mass in one stage, which no stable step does, so the run must stop there
-/// rather than hide it under the floor. `broken_cells` (`[n1][n2]`) marks every such cell, for
+/// rather than hide it under the floor. `floor_rows` (`n1`) receives each row's floor hits.
+/// `broken_cells` (`[n1][n2]`) marks every such cell, for
 /// the first-order correction of [`crate::flux::first_order_correction`]. A floored cell
 /// takes the orbit and (at most) the temperature of [`floor_states`].
 #[allow(clippy::too_many_arguments)]
@@ -96,6 +97,7 @@ pub fn stage<const ADIABATIC: bool>(
     a: f64,
     density_floor: f64,
     broken_cells: &mut [bool],
+    floor_rows: &mut [u64],
 ) -> Result<u64, (usize, usize)> {
     let (g1, g2, n1, n2, stride) = (mesh.g1, mesh.g2, mesh.n1, mesh.n2, mesh.stride());
     let b = 1.0 - a;
@@ -104,8 +106,9 @@ pub fn stage<const ADIABATIC: bool>(
         .par_chunks_mut(stride)
         .zip(u0[interior].par_chunks(stride))
         .zip(broken_cells.par_chunks_mut(n2))
+        .zip(floor_rows.par_iter_mut())
         .enumerate()
-        .map(|(ii, ((row, row0), broken_row))| {
+        .map(|(ii, (((row, row0), broken_row), row_hits))| {
             let i = g1 + ii;
             let inv_v = 1.0 / mesh.volume[i];
             let (a_lo, a_hi, a2) = (mesh.area1[i], mesh.area1[i + 1], mesh.area2[i]);
@@ -196,6 +199,7 @@ pub fn stage<const ADIABATIC: bool>(
                     }
                 }
             }
+            *row_hits = floors;
             match broken {
                 Some(cell) => Err(cell),
                 None => Ok(floors),

@@ -744,23 +744,23 @@ fn the_stream_brings_in_its_nominal_mass_rate() {
 
 /// The same supersonic stream with the default density floor (1e-12) should run.
 ///
-/// FAILS (robustness, not the stream itself): at t ≈ 0.19 (step ≈ 105) an outer-edge cell
-/// 3 cells behind the sector (φ ≈ −10.5°) ends a stage with negative density ("the cell lost
-/// more than its mass"). The same happens at Courant 0.2 and with a reflecting inner edge;
-/// it does not with `riemann = "hllc"`, with orbital advection, or with `density_floor =
-/// 1e-6`. Suspect: Osher's two-rarefaction path for the collision of the ambient floor gas
-/// (Σ = 1e-12, streaming at `v_K − Ω r ≈ 0.65`) with the stream gas spreading sideways: for
-/// a compressive jump of 10 decades the TRRS star density `ρ_L exp(Δu/c …)` is off by orders
-/// of magnitude and the flux can drain the cell. Either a larger floor for empty disks or a
-/// positivity fix in the flux is needed.
+/// (Found while writing this test: at t ≈ 0.19 an outer-edge cell beside the sector ended a
+/// stage with negative density, Osher's flux draining it across a 10-decade density jump.
+/// The first-order flux correction and the floor states of `update.rs` fixed it.)
 #[test]
-#[ignore = "FAILS: empty disk + stream with the default density floor stops at t ≈ 0.19"]
 fn the_stream_runs_with_the_default_density_floor() {
     let s = stream_scene("kind = \"isothermal\"\nsound_speed = 0.05", "", 0.2);
     let mut sim = Simulation::new(&s).unwrap();
+    let before = sim.totals().mass;
     if let Err(e) = sim.run_until(0.4) {
         panic!("{e:?}");
     }
+    // The stream keeps coming in (the floor gas is 10 decades below it).
+    assert!(
+        sim.totals().mass > 10.0 * before,
+        "{} vs {before}",
+        sim.totals().mass
+    );
 }
 
 /// A stream through an outer edge declared `reflecting` must either be refused when the

@@ -407,6 +407,17 @@ impl BinaryAnalysis {
             "1",
             "window-averaged alpha_J per ring",
         );
+        for (m, values) in mode_amplitude.iter().enumerate().take(4) {
+            summary.push(
+                format!("mode_amplitude_m{}_profile", m + 1),
+                values.clone(),
+                "1",
+                format!(
+                    "window-averaged <|c_m|^2>^(1/2) / <c_0> per ring, m = {}",
+                    m + 1
+                ),
+            );
+        }
         summary.push(
             "surface_density_profile",
             alpha.sigma.clone(),

@@ -7,7 +7,7 @@
 //! the time-averaged α and mode profiles (`alpha.png`, `modes.png`; see
 //! [`crate::binary_analysis`]).
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use roche_grid::riemann::FaceState;
@@ -23,7 +23,7 @@ use crate::Failure;
 use crate::binary_analysis::{BinaryAnalysis, BinaryFigures, M_MAX, lobe_and_circle};
 use crate::grid_plots::{self, Panel};
 use crate::plots;
-use crate::ring_analysis::{self, RingProfiles};
+use crate::ring_analysis::{self, RingAnalysis, RingProfiles};
 use crate::run::{RunOutcome, prepare_dir};
 use crate::run_loop::{SeriesFile, file_attributes, run_figures, run_loop};
 
@@ -66,7 +66,7 @@ pub fn run_grid_scene(
         },
         &mut |sim, k| {
             let fields = sim.fields();
-            ring_profiles.push(azimuthal_average(sim.mesh(), &fields.density));
+            ring_profiles.push(azimuthal_average(sim.mesh().n2, &fields.density));
             times.push(sim.time());
             write_snapshot(sim, &fields, dir, k, &meta, format)?;
             if k == 0 {
@@ -125,10 +125,11 @@ pub fn run_grid_scene(
             "cells raised to grid.pressure_floor, summed over stages",
         );
     }
+    hit_locations(&sim, &mut summary);
     conservation_figures(&series, &initial, mesh, &mut summary);
     deviation_figures(mesh, &initial, &last, &mut summary);
 
-    let exact = shock_tube_exact(scene, mesh, sim.time());
+    let exact = shock_tube_exact(scene, &mesh.centre1[mesh.interior1()], mesh.n2, sim.time());
     if let Some(exact) = &exact {
         // ∫ |q − q_exact| dx along the tube, averaged over y on a 2-D mesh.
         let dx = mesh.width1(mesh.g1);
@@ -177,78 +178,32 @@ pub fn run_grid_scene(
     roche_io::write_summary(&dir.join("summary.json"), &summary).map_err(io)?;
 
     if scene.output.plots {
-        let title = format!("{} at t = {:.4}", scene.name, sim.time());
-        match mesh.geometry {
-            Geometry::Polar => {
-                let overlay = match &scene.gravity {
-                    Gravity::Binary { q, .. } => Binary::new(*q)
-                        .ok()
-                        .map(|b| lobe_and_circle(&b, b.tidal_truncation_paczynski())),
-                    _ => None,
-                };
-                let curves: Vec<grid_plots::Curve<'_>> = overlay
-                    .as_ref()
-                    .map(|(lobe, circle)| {
-                        vec![
-                            grid_plots::Curve {
-                                label: "Roche lobe of the primary",
-                                points: lobe,
-                                dashed: false,
-                            },
-                            grid_plots::Curve {
-                                label: "tidal truncation radius 0.60/(1+q)",
-                                points: circle,
-                                dashed: true,
-                            },
-                        ]
-                    })
-                    .unwrap_or_default();
-                let title = if overlay.is_some() {
-                    format!("{title} (corotating frame, secondary on +x)")
-                } else {
-                    title.clone()
-                };
-                grid_plots::polar_density_map(
-                    &dir.join("density.png"),
-                    &title,
-                    &mesh.face1[mesh.g1..=mesh.g1 + mesh.n1],
-                    mesh.n2,
-                    &last.density,
-                    &curves,
-                )
-                .map_err(io)?;
-                if let Some(b) = &binary {
-                    binary_plots(dir, scene, b).map_err(io)?;
-                }
-                if let Some(ring) = &ring {
-                    plots::ring_profiles(&dir.join("ring.png"), scene, ring).map_err(io)?;
-                }
-            }
-            Geometry::Cartesian if mesh.n2 == 1 => {
-                let x = &mesh.centre1[mesh.g1..mesh.g1 + mesh.n1];
-                let pick = |f: fn(&Fields) -> &Vec<f64>| exact.as_ref().map(|e| f(e).as_slice());
-                let panels = [
-                    Panel {
-                        label: "density",
-                        numerical: &last.density,
-                        exact: pick(|f| &f.density),
-                    },
-                    Panel {
-                        label: "velocity",
-                        numerical: &last.velocity1,
-                        exact: pick(|f| &f.velocity1),
-                    },
-                    Panel {
-                        label: "pressure",
-                        numerical: &last.pressure,
-                        exact: pick(|f| &f.pressure),
-                    },
-                ];
-                grid_plots::profiles_1d(&dir.join("profiles.png"), &title, x, &panels)
-                    .map_err(io)?;
-            }
-            Geometry::Cartesian => {}
-        }
+        let (n1, n2) = (mesh.n1, mesh.n2);
+        let grid = match mesh.geometry {
+            Geometry::Polar => PlotMesh::Polar {
+                r_edges: &mesh.face1[mesh.g1..=mesh.g1 + n1],
+                n_phi: n2,
+            },
+            Geometry::Cartesian => PlotMesh::Cartesian {
+                x: &mesh.centre1[mesh.g1..mesh.g1 + n1],
+                n_y: n2,
+            },
+        };
+        grid_figures(
+            dir,
+            scene,
+            &GridPlotData {
+                time: sim.time(),
+                mesh: grid,
+                density: &last.density,
+                velocity1: &last.velocity1,
+                pressure: &last.pressure,
+                exact: exact.as_ref(),
+                ring: ring.as_ref(),
+                binary: binary.as_ref().map(BinaryProfiles::from_figures),
+            },
+        )
+        .map_err(io)?;
     }
     Ok(RunOutcome {
         dir: dir.to_path_buf(),
@@ -256,35 +211,188 @@ pub fn run_grid_scene(
     })
 }
 
+/// The mesh of a grid run's last state, as the plots need it.
+pub(crate) enum PlotMesh<'a> {
+    /// Polar: the n_r + 1 radial faces of the interior cells and the azimuthal cells.
+    Polar { r_edges: &'a [f64], n_phi: usize },
+    /// Cartesian: the cell centres along x and the cells along y (1 for a 1-D tube).
+    Cartesian { x: &'a [f64], n_y: usize },
+}
+
+/// Everything the PNGs of a grid run are drawn from: the last state (row-major over the
+/// mesh), its time, and what the run measured from it. `roche run` fills it from the live
+/// simulation, `roche plot` from the run directory's files.
+pub(crate) struct GridPlotData<'a> {
+    /// Time of the last state.
+    pub time: f64,
+    /// The mesh.
+    pub mesh: PlotMesh<'a>,
+    /// Σ (or ρ) of the last state.
+    pub density: &'a [f64],
+    /// v_r (or v_x) of the last state.
+    pub velocity1: &'a [f64],
+    /// Pressure of the last state.
+    pub pressure: &'a [f64],
+    /// The exact solution of a shock tube at `time` ([`shock_tube_exact`]).
+    pub exact: Option<&'a Fields>,
+    /// The ring measurement of a ring scene.
+    pub ring: Option<&'a RingAnalysis>,
+    /// The window-averaged profiles of a binary scene.
+    pub binary: Option<BinaryProfiles<'a>>,
+}
+
+/// Draws a grid run's PNGs into `dir`: `density.png` (polar meshes; with the Roche lobe and
+/// the truncation circle in a binary), `alpha.png` and `modes.png` (binary), `ring.png`
+/// (ring scene), `profiles.png` (1-D Cartesian, with the exact solution where known).
+/// Returns the files written, in that order.
+pub(crate) fn grid_figures(
+    dir: &Path,
+    scene: &Scene,
+    data: &GridPlotData<'_>,
+) -> Result<Vec<PathBuf>, roche_io::IoError> {
+    let mut written = Vec::new();
+    let title = format!("{} at t = {:.4}", scene.name, data.time);
+    match data.mesh {
+        PlotMesh::Polar { r_edges, n_phi } => {
+            let overlay = match &scene.gravity {
+                Gravity::Binary { q, .. } => Binary::new(*q)
+                    .ok()
+                    .map(|b| lobe_and_circle(&b, b.tidal_truncation_paczynski())),
+                _ => None,
+            };
+            let curves: Vec<grid_plots::Curve<'_>> = overlay
+                .as_ref()
+                .map(|(lobe, circle)| {
+                    vec![
+                        grid_plots::Curve {
+                            label: "Roche lobe of the primary",
+                            points: lobe,
+                            dashed: false,
+                        },
+                        grid_plots::Curve {
+                            label: "tidal truncation radius 0.60/(1+q)",
+                            points: circle,
+                            dashed: true,
+                        },
+                    ]
+                })
+                .unwrap_or_default();
+            let title = if overlay.is_some() {
+                format!("{title} (corotating frame, secondary on +x)")
+            } else {
+                title.clone()
+            };
+            let path = dir.join("density.png");
+            grid_plots::polar_density_map(&path, &title, r_edges, n_phi, data.density, &curves)?;
+            written.push(path);
+            if let Some(b) = &data.binary {
+                written.extend(binary_plots(dir, scene, b)?);
+            }
+            if let Some(ring) = data.ring {
+                let path = dir.join("ring.png");
+                plots::ring_profiles(&path, scene, ring)?;
+                written.push(path);
+            }
+        }
+        PlotMesh::Cartesian { x, n_y: 1 } => {
+            let pick = |f: fn(&Fields) -> &Vec<f64>| data.exact.map(|e| f(e).as_slice());
+            let panels = [
+                Panel {
+                    label: "density",
+                    numerical: data.density,
+                    exact: pick(|f| &f.density),
+                },
+                Panel {
+                    label: "velocity",
+                    numerical: data.velocity1,
+                    exact: pick(|f| &f.velocity1),
+                },
+                Panel {
+                    label: "pressure",
+                    numerical: data.pressure,
+                    exact: pick(|f| &f.pressure),
+                },
+            ];
+            let path = dir.join("profiles.png");
+            grid_plots::profiles_1d(&path, &title, x, &panels)?;
+            written.push(path);
+        }
+        PlotMesh::Cartesian { .. } => {}
+    }
+    Ok(written)
+}
+
+/// The window-averaged profiles of a binary run and the radii marked on them, as plain
+/// slices: from [`BinaryFigures`] in a run, from `summary.json` in `roche plot`.
+pub(crate) struct BinaryProfiles<'a> {
+    /// Ring radii.
+    pub radius: &'a [f64],
+    /// α_R per ring.
+    pub alpha_reynolds: &'a [f64],
+    /// α_M per ring.
+    pub alpha_mass_flux: &'a [f64],
+    /// α_J per ring.
+    pub alpha_angular_momentum: &'a [f64],
+    /// `A_m` per ring for m = 1, 2, … (the plot shows m ≤ 4).
+    pub mode_amplitude: Vec<&'a [f64]>,
+    /// The annulus the figures average over.
+    pub annulus: [f64; 2],
+    /// The 3:1 resonance radius.
+    pub resonance_31: f64,
+    /// The disk radius, where measured.
+    pub disk_radius: Option<f64>,
+}
+
+impl<'a> BinaryProfiles<'a> {
+    /// The profiles of a finished analysis.
+    pub fn from_figures(b: &'a BinaryFigures) -> Self {
+        Self {
+            radius: &b.radius,
+            alpha_reynolds: &b.alpha.alpha_reynolds,
+            alpha_mass_flux: &b.alpha.alpha_mass_flux,
+            alpha_angular_momentum: &b.alpha.alpha_angular_momentum,
+            mode_amplitude: b.mode_amplitude.iter().map(Vec::as_slice).collect(),
+            annulus: b.annulus,
+            resonance_31: b.radii.resonance_31,
+            disk_radius: b.radii.disk,
+        }
+    }
+}
+
 /// `alpha.png` (the three α profiles) and `modes.png` (the m = 1…4 amplitudes) of a binary
-/// run, with the disk radius, the annulus and the binary's radii marked.
-fn binary_plots(dir: &Path, scene: &Scene, b: &BinaryFigures) -> Result<(), roche_io::IoError> {
+/// run, with the disk radius, the annulus and the binary's radii marked. Returns the files
+/// written.
+fn binary_plots(
+    dir: &Path,
+    scene: &Scene,
+    b: &BinaryProfiles<'_>,
+) -> Result<Vec<PathBuf>, roche_io::IoError> {
     let mut marks = vec![
         ("annulus, inner edge", b.annulus[0]),
         ("annulus, outer edge", b.annulus[1]),
-        ("3:1 resonance", b.radii.resonance_31),
+        ("3:1 resonance", b.resonance_31),
     ];
-    if let Some(r) = b.radii.disk {
+    if let Some(r) = b.disk_radius {
         marks.push(("disk radius", r));
     }
-    let alpha = &b.alpha;
+    let alpha_path = dir.join("alpha.png");
     grid_plots::log_profiles(
-        &dir.join("alpha.png"),
+        &alpha_path,
         &format!("{}: window-averaged alpha", scene.name),
         "alpha",
-        &b.radius,
+        b.radius,
         &[
             grid_plots::Profile {
                 label: "alpha_R (Reynolds stress)",
-                values: &alpha.alpha_reynolds,
+                values: b.alpha_reynolds,
             },
             grid_plots::Profile {
                 label: "alpha_M (mass flux)",
-                values: &alpha.alpha_mass_flux,
+                values: b.alpha_mass_flux,
             },
             grid_plots::Profile {
                 label: "alpha_J (angular-momentum flux)",
-                values: &alpha.alpha_angular_momentum,
+                values: b.alpha_angular_momentum,
             },
         ],
         &marks,
@@ -295,18 +403,62 @@ fn binary_plots(dir: &Path, scene: &Scene, b: &BinaryFigures) -> Result<(), roch
         .zip(&b.mode_amplitude)
         .map(|(label, values)| grid_plots::Profile { label, values })
         .collect();
+    let modes_path = dir.join("modes.png");
     grid_plots::log_profiles(
-        &dir.join("modes.png"),
+        &modes_path,
         &format!("{}: window-averaged mode amplitudes |c_m|/c_0", scene.name),
         "A_m",
-        &b.radius,
+        b.radius,
         &profiles,
         &marks,
-    )
+    )?;
+    Ok(vec![alpha_path, modes_path])
 }
 
-/// The exact solution of a shock-tube scene at time `t`, at the cell centres.
-fn shock_tube_exact(scene: &Scene, mesh: &Mesh, t: f64) -> Option<Fields> {
+/// Where the floors and the first-order correction fired: for each that fired, the
+/// direction-1 position (r or x) of the first and last rows with hits and the hit-weighted
+/// median row.
+fn hit_locations(sim: &Simulation, summary: &mut Summary) {
+    let mesh = sim.mesh();
+    let centres = &mesh.centre1[mesh.interior1()];
+    let (density, pressure, corrections) = sim.hits_by_row();
+    for (name, rows, what) in [
+        ("density_floor_hit_radii", density, "density floor hits"),
+        ("pressure_floor_hit_radii", pressure, "pressure floor hits"),
+        (
+            "first_order_correction_radii",
+            corrections,
+            "first-order corrections",
+        ),
+    ] {
+        let total: u64 = rows.iter().sum();
+        if total == 0 {
+            continue;
+        }
+        let first = rows.iter().position(|&h| h > 0).unwrap_or(0);
+        let last = rows.iter().rposition(|&h| h > 0).unwrap_or(0);
+        let mut seen = 0;
+        let median = rows
+            .iter()
+            .position(|&h| {
+                seen += h;
+                2 * seen >= total
+            })
+            .unwrap_or(last);
+        summary.push(
+            name,
+            vec![centres[first], centres[median], centres[last]],
+            "L",
+            format!(
+                "where the {what} fired: innermost, hit-weighted median and outermost row position"
+            ),
+        );
+    }
+}
+
+/// The exact solution of a shock-tube scene at time `t`, at the cell centres `x` (each
+/// repeated over the `n_y` cells across the tube, row-major as the fields are).
+pub(crate) fn shock_tube_exact(scene: &Scene, x: &[f64], n_y: usize, t: f64) -> Option<Fields> {
     let Disk::ShockTube { left, right, x0 } = scene.disk else {
         return None;
     };
@@ -324,9 +476,9 @@ fn shock_tube_exact(scene: &Scene, mesh: &Mesh, t: f64) -> Option<Fields> {
         velocity2: Vec::new(),
         pressure: Vec::new(),
     };
-    for i in mesh.interior1() {
-        let w = sample_adiabatic(&l, &r, gamma, (mesh.centre1[i] - x0) / t);
-        for _ in mesh.interior2() {
+    for &xc in x {
+        let w = sample_adiabatic(&l, &r, gamma, (xc - x0) / t);
+        for _ in 0..n_y {
             f.density.push(w.density);
             f.velocity1.push(w.velocity_normal);
             f.velocity2.push(w.velocity_transverse);
@@ -336,11 +488,12 @@ fn shock_tube_exact(scene: &Scene, mesh: &Mesh, t: f64) -> Option<Fields> {
     Some(f)
 }
 
-/// Σ averaged over direction 2 at each row (the azimuthal average on a polar mesh).
-fn azimuthal_average(mesh: &Mesh, density: &[f64]) -> Vec<f64> {
+/// Σ averaged over direction 2 (`n2` cells) at each row (the azimuthal average on a polar
+/// mesh).
+pub(crate) fn azimuthal_average(n2: usize, density: &[f64]) -> Vec<f64> {
     density
-        .chunks(mesh.n2)
-        .map(|row| row.iter().sum::<f64>() / mesh.n2 as f64)
+        .chunks(n2)
+        .map(|row| row.iter().sum::<f64>() / n2 as f64)
         .collect()
 }
 

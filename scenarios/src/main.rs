@@ -10,6 +10,8 @@ mod grid_plots;
 mod grid_run;
 mod grid_validation;
 mod info;
+mod orbital_validation;
+mod plot;
 mod plots;
 mod ring_analysis;
 mod run;
@@ -102,6 +104,14 @@ enum Command {
         #[arg(long)]
         threads: Option<usize>,
     },
+    /// Redraw a run directory's PNGs from its files (scene, snapshots, series, summary).
+    ///
+    /// Draws the figures a fresh run draws, with no simulation, and prints the files
+    /// written; nothing but the PNGs is touched.
+    Plot {
+        /// The run directory.
+        run: PathBuf,
+    },
     /// Describe a run directory or a NetCDF file in words.
     Info {
         /// A run directory or a .nc file.
@@ -148,6 +158,7 @@ fn main() -> ExitCode {
             jobs,
             threads,
         } => sweep::sweep_command(&scene, &vary, &set, out.as_deref(), jobs, threads),
+        Command::Plot { run } => plot::plot_command(&run),
         Command::Info { path } => info::info_command(&path),
     };
     match result {

@@ -11,7 +11,7 @@ use roche_sph::Simulation;
 
 use crate::Failure;
 use crate::plots;
-use crate::ring_analysis::{self, RingSnapshot};
+use crate::ring_analysis::{self, RingAnalysis, RingSnapshot};
 use crate::run_loop::{SeriesFile, file_attributes, run_figures, run_loop};
 
 /// What a finished run leaves behind.
@@ -141,16 +141,40 @@ pub fn run_scene(
     }
     roche_io::write_summary(&dir.join("summary.json"), &summary).map_err(io)?;
     if scene.output.plots {
-        if let Some(ring) = &ring {
-            plots::ring_profiles(&dir.join("ring.png"), scene, ring).map_err(io)?;
-        }
-        plots::conservation(&dir.join("conservation.png"), &series).map_err(io)?;
-        plots::particles(&dir.join("particles.png"), &ring_snaps).map_err(io)?;
+        sph_figures(dir, scene, ring.as_ref(), &series, &ring_snaps).map_err(io)?;
     }
     Ok(RunOutcome {
         dir: dir.to_path_buf(),
         summary,
     })
+}
+
+/// Draws an SPH run's PNGs into `dir` from its data: `ring.png` (the ring measurement of a
+/// ring scene), `conservation.png` (the time series) and `particles.png` (the first and last
+/// of `snaps`, the snapshots in order). `roche run` hands it what it measured, `roche plot`
+/// what it read back. Returns the files written.
+pub(crate) fn sph_figures(
+    dir: &Path,
+    scene: &Scene,
+    ring: Option<&RingAnalysis>,
+    series: &Series,
+    snaps: &[RingSnapshot],
+) -> Result<Vec<PathBuf>, roche_io::IoError> {
+    let mut written = Vec::new();
+    if let Some(ring) = ring {
+        let path = dir.join("ring.png");
+        plots::ring_profiles(&path, scene, ring)?;
+        written.push(path);
+    }
+    let path = dir.join("conservation.png");
+    plots::conservation(&path, series)?;
+    written.push(path);
+    if !snaps.is_empty() {
+        let path = dir.join("particles.png");
+        plots::particles(&path, snaps)?;
+        written.push(path);
+    }
+    Ok(written)
 }
 
 /// Creates the run directory and removes a previous run's files from it (only the kinds of

@@ -68,6 +68,8 @@ enum Kind {
     Study(fn(bool) -> Study),
     /// Figures computed directly (no scene), e.g. the binary's geometry.
     Computed(fn() -> Summary),
+    /// Figures measured from runs the problem builds itself (the flag is `--quick`).
+    Measured(fn(bool) -> Result<Summary, Failure>),
 }
 
 const RING_SCENE: &str = include_str!("../ring-spreading.toml");
@@ -289,6 +291,37 @@ const PROBLEMS: &[Problem] = &[
                 pick: Pick::Value,
                 bound: Bound::AtMost(1e-12),
                 why: "<dv_r dv_phi> of two cos(phi) fields is A B / 2 exactly on a uniform phi grid",
+            },
+        ],
+    },
+    Problem {
+        name: "orbital-advection",
+        about: "runs with and without orbital advection agree to truncation error; the step it gains",
+        kind: Kind::Measured(crate::orbital_validation::orbital_advection_figures),
+        targets: &[
+            Target {
+                figure: "keplerian.order",
+                pick: Pick::Value,
+                bound: Bound::AtLeast(1.5),
+                why: "two second-order discretisations of one steady disk differ by O(dx^2) (limiter clipping at extrema costs a little)",
+            },
+            Target {
+                figure: "binary.order",
+                pick: Pick::Value,
+                bound: Bound::AtLeast(0.7),
+                why: "the difference is truncation error and falls with the mesh: L1 errors of captured shocks fall as N^-1, of smeared fronts as N^-2/3",
+            },
+            Target {
+                figure: "speed.uniform.step_gain",
+                pick: Pick::Value,
+                bound: Bound::AtLeast(13.0),
+                why: "Athena++ gains 13-25x on this disk (issue 4); the step ratio is deterministic",
+            },
+            Target {
+                figure: "speed.log.step_gain",
+                pick: Pick::Value,
+                bound: Bound::AtLeast(10.0),
+                why: "on the log mesh the radial Courant limit (dr/r = 0.0072 < dphi) caps the gain near 12.5",
             },
         ],
     },
@@ -732,8 +765,12 @@ pub fn validate_command(
                 run_scene(&scene, &origin, &dir, true)?
             }
             Kind::Study(plan) => run_study(&plan(quick), &origin, &dir)?,
-            Kind::Computed(figures) => {
-                let summary = figures();
+            Kind::Computed(_) | Kind::Measured(_) => {
+                let summary = match &problem.kind {
+                    Kind::Computed(figures) => figures(),
+                    Kind::Measured(figures) => figures(quick)?,
+                    _ => unreachable!("matched above"),
+                };
                 std::fs::create_dir_all(&dir)
                     .map_err(|e| Failure::User(format!("cannot create {}: {e}", dir.display())))?;
                 roche_io::write_summary(&dir.join("summary.json"), &summary)

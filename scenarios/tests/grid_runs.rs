@@ -89,6 +89,7 @@ fn quick_grid_validation_passes() {
             "binary-potential",
             "fourier-modes",
             "alpha-estimators",
+            "orbital-advection",
         ],
     );
     let text = stdout(&out);

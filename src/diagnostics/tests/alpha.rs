@@ -339,13 +339,16 @@ proptest! {
         let p = AlphaProfiles::from_snapshot(&mesh, &fields, &settings(None));
         let scale = (a * b).abs() / (2.0 * c * c);
         let expected = a * b * psi.cos() / (2.0 * c * c);
+        // ⟨Σ v_r v_φ⟩ − ⟨Σ v_r⟩⟨Σ v_φ⟩/⟨Σ⟩ cancels terms of size |A| v0: their round-off, about
+        // n_φ ε |A| v0 ≤ 1e-14 |A| v0, limits the absolute accuracy (a factor 10 margin).
+        let cancellation = 1e-13 * a.abs() * (v0 + b.abs()) / (c * c);
         for i in 0..2 {
             prop_assert!(
-                (p.alpha_reynolds[i] - expected).abs() <= 1e-12 * scale + 1e-300,
+                (p.alpha_reynolds[i] - expected).abs() <= 1e-12 * scale + cancellation + 1e-300,
                 "{} vs {}", p.alpha_reynolds[i], expected
             );
             prop_assert!((p.alpha_angular_momentum[i] - 2.0 / 3.0 * p.alpha_reynolds[i]).abs()
-                <= 1e-14 * scale + 1e-300);
+                <= 1e-14 * scale + cancellation + 1e-300);
         }
     }
 

@@ -1,0 +1,266 @@
+//! `roche plot RUN`: redraws a run directory's PNGs from its files, with no simulation.
+//!
+//! Reads `scene.toml` (the resolved scene), the `snap-NNNN.nc` snapshots, `series.nc` (SPH)
+//! and `summary.json` (the α and mode profiles of a binary grid run), and draws the same
+//! figures a fresh run draws, through the same functions ([`crate::run::sph_figures`],
+//! [`crate::grid_run::grid_figures`]). Only PNG files are written (atomically); nothing
+//! else in the directory is touched. The figures are drawn whatever the scene's
+//! `output.plots` says: asking for them is the point of the command.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use roche_io::{
+    FigureValue, GridCoordinates, GridSnapshot, IoError, ParticleSnapshot, Series, Summary,
+    read_summary,
+};
+use roche_scene::{Disk, Gravity, Scene};
+
+use crate::Failure;
+use crate::grid_run::{
+    BinaryProfiles, GridPlotData, PlotMesh, azimuthal_average, grid_figures, shock_tube_exact,
+};
+use crate::ring_analysis::{self, RingProfiles, RingSnapshot};
+use crate::run::sph_figures;
+
+/// `roche plot`: redraws the PNGs of the run directory `run` and prints the files written.
+pub fn plot_command(run: &Path) -> Result<ExitCode, Failure> {
+    let written = plot_run(run)?;
+    if written.is_empty() {
+        println!("{}: no figures to draw for this run", run.display());
+    }
+    for path in &written {
+        println!("wrote {}", path.display());
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// Redraws the PNGs of the run directory `dir`; returns the files written.
+pub fn plot_run(dir: &Path) -> Result<Vec<PathBuf>, Failure> {
+    if !dir.is_dir() {
+        return Err(Failure::User(format!(
+            "{}: no such run directory",
+            dir.display()
+        )));
+    }
+    let scene_path = dir.join("scene.toml");
+    if !scene_path.is_file() {
+        return Err(Failure::User(format!(
+            "{}: no such file: {} does not look like a roche run directory",
+            scene_path.display(),
+            dir.display()
+        )));
+    }
+    let scene = Scene::from_path(&scene_path, &[]).map_err(|e| Failure::User(e.to_string()))?;
+    let snapshots = snapshot_paths(dir)?;
+    if snapshots.is_empty() {
+        return Err(Failure::User(format!(
+            "{}: no snapshots (snap-NNNN.nc) to plot",
+            dir.display()
+        )));
+    }
+    if scene.grid.is_some() {
+        plot_grid(dir, &scene, &snapshots)
+    } else {
+        plot_sph(dir, &scene, &snapshots)
+    }
+}
+
+fn user(e: IoError) -> Failure {
+    Failure::User(e.to_string())
+}
+
+/// The run's snapshot files in index order.
+fn snapshot_paths(dir: &Path) -> Result<Vec<PathBuf>, Failure> {
+    let entries = std::fs::read_dir(dir).map_err(|e| {
+        Failure::User(format!(
+            "{}: cannot read the run directory: {e}",
+            dir.display()
+        ))
+    })?;
+    let mut indexed: Vec<(usize, PathBuf)> = entries
+        .flatten()
+        .filter_map(|entry| {
+            let name = entry.file_name();
+            let index = name
+                .to_str()?
+                .strip_prefix("snap-")?
+                .strip_suffix(".nc")?
+                .parse::<usize>()
+                .ok()?;
+            Some((index, entry.path()))
+        })
+        .collect();
+    indexed.sort();
+    Ok(indexed.into_iter().map(|(_, path)| path).collect())
+}
+
+/// Whether the figures need every snapshot (the ring measurement) or only the ends.
+fn needs_every_snapshot(scene: &Scene) -> bool {
+    matches!(scene.disk, Disk::GaussianRing { .. })
+}
+
+fn plot_sph(dir: &Path, scene: &Scene, snapshots: &[PathBuf]) -> Result<Vec<PathBuf>, Failure> {
+    let series_path = dir.join("series.nc");
+    let series = Series::read(&series_path).map_err(user)?;
+    if series.time.is_empty() {
+        return Err(Failure::User(format!(
+            "{}: the time series holds no samples",
+            series_path.display()
+        )));
+    }
+    let wanted: Vec<&PathBuf> = if needs_every_snapshot(scene) {
+        snapshots.iter().collect()
+    } else {
+        let mut ends = vec![&snapshots[0]];
+        ends.extend(snapshots.last().filter(|_| snapshots.len() > 1));
+        ends
+    };
+    let mut snaps = Vec::with_capacity(wanted.len());
+    for path in wanted {
+        let s = ParticleSnapshot::read(path).map_err(user)?;
+        snaps.push(RingSnapshot {
+            time: s.time,
+            x: s.x,
+            y: s.y,
+            mass: s.mass,
+        });
+    }
+    let smoothing = scene.sph.as_ref().map_or(0.0, |s| s.h);
+    let ring = ring_analysis::analyse(
+        scene,
+        RingProfiles::Particles {
+            snaps: &snaps,
+            smoothing,
+        },
+    );
+    sph_figures(dir, scene, ring.as_ref(), &series, &snaps).map_err(user)
+}
+
+fn plot_grid(dir: &Path, scene: &Scene, snapshots: &[PathBuf]) -> Result<Vec<PathBuf>, Failure> {
+    let last_path = &snapshots[snapshots.len() - 1];
+    let last = GridSnapshot::read(last_path).map_err(user)?;
+    let (mesh, polar) = match &last.coordinates {
+        GridCoordinates::Polar { r_edges, phi, .. } => (
+            PlotMesh::Polar {
+                r_edges,
+                n_phi: phi.len(),
+            },
+            true,
+        ),
+        GridCoordinates::Cartesian { x, y } => (
+            PlotMesh::Cartesian {
+                x,
+                n_y: y.len().max(1),
+            },
+            false,
+        ),
+    };
+    let exact = match &last.coordinates {
+        GridCoordinates::Cartesian { x, y } => {
+            shock_tube_exact(scene, x, y.len().max(1), last.time)
+        }
+        GridCoordinates::Polar { .. } => None,
+    };
+
+    // The ring measurement from every snapshot's azimuthally averaged Σ.
+    let ring = match &last.coordinates {
+        GridCoordinates::Polar { r_edges, phi, .. } if needs_every_snapshot(scene) => {
+            let mut times = Vec::with_capacity(snapshots.len());
+            let mut sigma = Vec::with_capacity(snapshots.len());
+            for path in &snapshots[..snapshots.len() - 1] {
+                let s = GridSnapshot::read(path).map_err(user)?;
+                times.push(s.time);
+                sigma.push(azimuthal_average(phi.len(), &s.density));
+            }
+            times.push(last.time);
+            sigma.push(azimuthal_average(phi.len(), &last.density));
+            ring_analysis::analyse(
+                scene,
+                RingProfiles::Mesh {
+                    times: &times,
+                    edges: r_edges,
+                    sigma: &sigma,
+                },
+            )
+        }
+        _ => None,
+    };
+
+    // A binary run's window-averaged profiles, from summary.json.
+    let summary = if polar && matches!(scene.gravity, Gravity::Binary { .. }) {
+        Some(read_summary(&dir.join("summary.json")).map_err(user)?)
+    } else {
+        None
+    };
+    let modes: Vec<&[f64]>;
+    let binary = match &summary {
+        Some(summary) => {
+            modes = (1..=4)
+                .map_while(|m| numbers(summary, &format!("mode_amplitude_m{m}_profile")))
+                .collect();
+            let profiles = binary_profiles(summary, &modes);
+            if profiles.is_none() {
+                eprintln!(
+                    "note: {} holds no window-averaged profiles (profile_radius, \
+                     alpha_*_profile, mode_amplitude_m*_profile, annulus, \
+                     resonance_radius_31): alpha.png and modes.png are not drawn",
+                    dir.join("summary.json").display()
+                );
+            }
+            profiles
+        }
+        None => None,
+    };
+
+    grid_figures(
+        dir,
+        scene,
+        &GridPlotData {
+            time: last.time,
+            mesh,
+            density: &last.density,
+            velocity1: &last.velocity1,
+            pressure: &last.pressure,
+            exact: exact.as_ref(),
+            ring: ring.as_ref(),
+            binary,
+        },
+    )
+    .map_err(user)
+}
+
+/// The profiles of a binary run as its summary records them, or `None` where any is absent.
+fn binary_profiles<'a>(summary: &'a Summary, modes: &[&'a [f64]]) -> Option<BinaryProfiles<'a>> {
+    let annulus = numbers(summary, "annulus")?;
+    if annulus.len() != 2 || modes.is_empty() {
+        return None;
+    }
+    Some(BinaryProfiles {
+        radius: numbers(summary, "profile_radius")?,
+        alpha_reynolds: numbers(summary, "alpha_reynolds_profile")?,
+        alpha_mass_flux: numbers(summary, "alpha_mass_flux_profile")?,
+        alpha_angular_momentum: numbers(summary, "alpha_angular_momentum_profile")?,
+        mode_amplitude: modes.to_vec(),
+        annulus: [annulus[0], annulus[1]],
+        resonance_31: number(summary, "resonance_radius_31")?,
+        disk_radius: number(summary, "disk_radius"),
+    })
+}
+
+/// The list of numbers called `name` in `summary`.
+fn numbers<'a>(summary: &'a Summary, name: &str) -> Option<&'a [f64]> {
+    match &summary.get(name)?.value {
+        FigureValue::Numbers(values) => Some(values),
+        _ => None,
+    }
+}
+
+/// The number called `name` in `summary`.
+fn number(summary: &Summary, name: &str) -> Option<f64> {
+    match summary.get(name)?.value {
+        FigureValue::Number(x) => Some(x),
+        FigureValue::Integer(k) => Some(k as f64),
+        _ => None,
+    }
+}
