@@ -615,55 +615,41 @@ impl Simulation {
             // stage's input is u0).
             self.u_stage.copy_from_slice(&self.u);
         }
-        let mut result = update(
-            &self.mesh,
-            &mut self.u,
-            &self.u0,
-            &self.w,
-            &self.face1,
-            &self.face2,
-            sources,
-            dt,
-            a,
-            self.scheme.density_floor,
-            &mut self.broken,
-            &mut self.stage_floor_rows,
-        );
-        // Each round corrects the cells the last one left negative (a corrected face also
-        // changes its neighbour), a few rounds at most.
-        for _ in 0..FIRST_ORDER_ROUNDS {
-            if result.is_ok() {
-                break;
+        // Round 0 is the stage itself; each later round first corrects the cells the last
+        // one left negative (a corrected face also changes its neighbour), a few at most.
+        let mut result = Ok(0);
+        for round in 0..=FIRST_ORDER_ROUNDS {
+            if round > 0 {
+                let correct = if adiabatic {
+                    first_order_correction::<true>
+                } else {
+                    first_order_correction::<false>
+                };
+                self.corrections += correct(
+                    &self.mesh,
+                    &self.w,
+                    self.gamma,
+                    sound_face,
+                    sound_cell,
+                    self.orbital.as_ref().map_or(&[], |o| o.velocity()),
+                    (
+                        (b.wall1(false), b.wall1(true)),
+                        (b.wall2(false), b.wall2(true)),
+                    ),
+                    &self.broken,
+                    &mut self.face1,
+                    &mut self.face2,
+                );
+                for (row, cells) in self
+                    .correction_rows
+                    .iter_mut()
+                    .zip(self.broken.chunks(self.mesh.n2))
+                {
+                    *row += cells.iter().filter(|&&b| b).count() as u64;
+                }
+                let input = if a != 0.0 { &self.u_stage } else { &self.u0 };
+                self.u.copy_from_slice(input);
             }
-            let correct = if adiabatic {
-                first_order_correction::<true>
-            } else {
-                first_order_correction::<false>
-            };
-            self.corrections += correct(
-                &self.mesh,
-                &self.w,
-                self.gamma,
-                sound_face,
-                sound_cell,
-                self.orbital.as_ref().map_or(&[], |o| o.velocity()),
-                (
-                    (b.wall1(false), b.wall1(true)),
-                    (b.wall2(false), b.wall2(true)),
-                ),
-                &self.broken,
-                &mut self.face1,
-                &mut self.face2,
-            );
-            for (row, cells) in self
-                .correction_rows
-                .iter_mut()
-                .zip(self.broken.chunks(self.mesh.n2))
-            {
-                *row += cells.iter().filter(|&&b| b).count() as u64;
-            }
-            let input = if a != 0.0 { &self.u_stage } else { &self.u0 };
-            self.u.copy_from_slice(input);
             result = update(
                 &self.mesh,
                 &mut self.u,
@@ -678,6 +664,9 @@ impl Simulation {
                 &mut self.broken,
                 &mut self.stage_floor_rows,
             );
+            if result.is_ok() {
+                break;
+            }
         }
         match result {
             Ok(floors) => {

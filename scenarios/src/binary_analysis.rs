@@ -105,9 +105,14 @@ impl BinaryAnalysis {
         })
     }
 
-    /// Adds the state at `time` if it lies in the window.
+    /// Whether a state at `time` would be sampled (inside the window, after the last one).
+    pub fn wants(&self, time: f64) -> bool {
+        self.alpha.in_window(time) && self.times.last().is_none_or(|&t| t < time)
+    }
+
+    /// Adds the state at `time` if [`BinaryAnalysis::wants`] it.
     pub fn sample(&mut self, time: f64, fields: &Fields) {
-        if !self.alpha.in_window(time) || self.times.last().is_some_and(|&t| t >= time) {
+        if !self.wants(time) {
             return;
         }
         let n_phi = self.mesh.n_phi();

@@ -15,7 +15,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use roche_io::IoError;
 
-use crate::plots::{colour, png};
+use crate::plots::{colour, draw_legend, png};
 
 type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
 
@@ -320,14 +320,7 @@ fn draw_polar_map(
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
     }
     if !overlay.is_empty() {
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 15))
-            .draw()
-            .map_err(|e| e.to_string())?;
+        draw_legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
     }
 
     // The colour bar, as tall as the map.
@@ -511,14 +504,7 @@ pub fn profiles_1d(
                     .zip(p.numerical)
                     .chain(x.iter().zip(exact))
                     .filter_map(finite);
-                chart
-                    .configure_series_labels()
-                    .position(legend_corner(all, (x_lo, x_hi), (y_lo, y_hi)))
-                    .background_style(WHITE.mix(0.85))
-                    .border_style(BLACK)
-                    .label_font(("sans-serif", 15))
-                    .draw()
-                    .map_err(|e| e.to_string())?;
+                draw_legend(&mut chart, legend_corner(all, (x_lo, x_hi), (y_lo, y_hi)))?;
             }
         }
         Ok(())
@@ -657,14 +643,7 @@ pub fn convergence(
                 .draw_series(pts.iter().map(|&p| Circle::new(p, 4, col.filled())))
                 .map_err(|e| e.to_string())?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 15))
-            .draw()
-            .map_err(|e| e.to_string())
+        draw_legend(&mut chart, SeriesLabelPosition::UpperRight)
     })
 }
 
@@ -787,14 +766,7 @@ pub fn log_profiles(
                 }
             }
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 15))
-            .draw()
-            .map_err(|e| e.to_string())?;
+        draw_legend(&mut chart, SeriesLabelPosition::UpperRight)?;
         Ok(())
     })
 }

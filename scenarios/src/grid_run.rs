@@ -60,7 +60,7 @@ pub fn run_grid_scene(
         &mut series,
         &mut |sim, series| {
             record(sim, series);
-            if let Some(a) = analysis.as_mut() {
+            if let Some(a) = analysis.as_mut().filter(|a| a.wants(sim.time())) {
                 a.sample(sim.time(), &sim.fields());
             }
         },
@@ -127,7 +127,11 @@ pub fn run_grid_scene(
     }
     hit_locations(&sim, &mut summary);
     conservation_figures(&series, &initial, mesh, &mut summary);
-    deviation_figures(mesh, &initial, &last, &mut summary);
+    // A disk in a binary is never meant to stay in its initial state: the change from it is
+    // not an error there.
+    if !matches!(scene.gravity, Gravity::Binary { .. }) {
+        deviation_figures(mesh, &initial, &last, &mut summary);
+    }
 
     let exact = shock_tube_exact(scene, &mesh.centre1[mesh.interior1()], mesh.n2, sim.time());
     if let Some(exact) = &exact {

@@ -4,6 +4,7 @@
 use std::path::Path;
 use std::sync::Once;
 
+use plotters::coord::CoordTranslate;
 use plotters::prelude::*;
 use plotters::style::{FontStyle, register_font};
 use roche_io::{IoError, Series};
@@ -41,6 +42,25 @@ pub(crate) fn png(
         root.present()
             .map_err(|e| IoError::new(tmp, format!("cannot write the PNG: {e}")))
     })
+}
+
+/// The house legend on `chart`: a light box with a black border at `position`.
+pub(crate) fn draw_legend<'a, DB, CT>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    position: SeriesLabelPosition,
+) -> Result<(), String>
+where
+    DB: DrawingBackend + 'a,
+    CT: CoordTranslate,
+{
+    chart
+        .configure_series_labels()
+        .position(position)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 15))
+        .draw()
+        .map_err(|e| e.to_string())
 }
 
 /// The house ramp for curves: dark blue (first) to orange-red (last) of `n`.

@@ -15,7 +15,7 @@ use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::prelude::*;
 use roche_io::IoError;
 
-use crate::plots::{colour, png};
+use crate::plots::{colour, draw_legend, png};
 use crate::sweep::{ALPHA_SCALING_PREFACTOR, ALPHA_SCALING_SLOPE, wkb_pitch_degrees};
 
 type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
@@ -228,14 +228,7 @@ pub fn pitch_vs_mach(path: &Path, points: &[(f64, f64)]) -> Result<(), IoError> 
             .map_err(|e| e.to_string())?
             .label("measured (pitch_angle_degrees)")
             .legend(move |(x, y)| Circle::new((x + 12, y), 5, c.filled()));
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 15))
-            .draw()
-            .map_err(|e| e.to_string())
+        draw_legend(&mut chart, SeriesLabelPosition::UpperRight)
     })
 }
 
@@ -340,14 +333,7 @@ pub fn alpha_vs_mach(path: &Path, series: &[(&str, Vec<(f64, f64)>)]) -> Result<
                     .legend(move |(x, y)| Cross::new((x + 12, y), 6, c.stroke_width(2))),
             };
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 15))
-            .draw()
-            .map_err(|e| e.to_string())
+        draw_legend(&mut chart, SeriesLabelPosition::UpperRight)
     })
 }
 
