@@ -30,6 +30,9 @@
 //!   global mode strengths, the spiral pitch angle from the radial derivative of the mode
 //!   phase, its WKB reference, and disk eccentricity from the m = 1 mode and from the
 //!   mass-weighted eccentricity vector.
+//! - [`particle_binning`]: particles binned onto a polar mesh (nearest cell: Σ, mass-weighted
+//!   inertial v_r and v_φ, counts), so that SPH feeds the polar diagnostics as the grid does,
+//!   and the shot-noise floors of A_m and of the eccentricity for N particles.
 //! - [`alpha`]: Ṁ(r) and the Reynolds, mass-flux and angular-momentum-flux α of a disk,
 //!   all three Shakura–Sunyaev normalised (the α of a Keplerian ν = α c²/Ω_K giving the same
 //!   quantity), time-averaged over a window, the angular-momentum budget closed over an
@@ -52,6 +55,7 @@ pub mod gauss_hermite;
 pub mod guiding_centre;
 pub mod line_fit;
 pub mod pair_torque;
+pub mod particle_binning;
 pub mod profile;
 pub mod quadrature;
 pub mod ring;
@@ -75,6 +79,10 @@ pub use gauss_hermite::GaussHermite;
 pub use guiding_centre::{guiding_centre_radii, guiding_centre_radius};
 pub use line_fit::{LineFit, line_fit};
 pub use pair_torque::torque_through_circles;
+pub use particle_binning::{
+    ParticleBinning, RayleighFloor, eccentricity_vector_noise, m1_eccentricity_noise, mode_noise,
+    ngp_window, planted_mode_sigmas,
+};
 pub use profile::{RadialBins, annulus_surface_density, l1_error};
 pub use quadrature::GaussLegendre;
 pub use ring::{
