@@ -15,6 +15,9 @@ use crate::grid_validation;
 use crate::run::run_scene;
 use crate::study::{Study, run_study};
 
+#[path = "binning_validation.rs"]
+mod binning_validation;
+
 /// How a figure is compared with its target.
 #[derive(Debug, Clone, Copy)]
 enum Bound {
@@ -1220,6 +1223,7 @@ const PROBLEMS: &[Problem] = &[
             },
         ],
     },
+    binning_validation::SPH_BINNING,
 ];
 
 /// The binary's geometry at three mass ratios of the independently computed Roche-geometry

@@ -87,6 +87,7 @@ fn quick_grid_validation_passes() {
             "fourier-modes",
             "alpha-estimators",
             "quasi-steady",
+            "sph-binning",
             "alpha-disk",
             "alpha-reynolds-planted",
             "alpha-binary-budget",

@@ -135,7 +135,13 @@
 //! ⟨|ē|²⟩ = (4 s_φ² + s_r² + (Δr/r)²/12) / N_eff     (Δr = 0 for particles, unbinned),
 //! ```
 //!
-//! e.g. `(5 s²/N)^{½}` for isotropic noise `s = σ/v_K`: a disk of 10⁵ particles with 1 %
+//! The cells' eccentricity is also biased low by the window: the `m = 1` velocity
+//! perturbation of an eccentric disk (`δv_r ∝ e sin(φ − ϖ)`, `δv_φ ∝ e cos(φ − ϖ)`) is
+//! averaged over each cell's `Δφ` as the density's is, so the binned disk reads `W_1 e`
+//! (`1 − 4·10⁻⁴` at `n_φ = 64`; measured `−4.1·10⁻⁵` at `e = 0.1` with 10⁶ particles, against
+//! `W_1 e − e = −4.0·10⁻⁵`), while the particles read `e` exactly.
+//!
+//! Numbers: `(5 s²/N)^{½}` for isotropic noise `s = σ/v_K`: a disk of 10⁵ particles with 1 %
 //! velocity noise has an eccentricity floor of 7·10⁻⁵, against 3·10⁻³ from its `m = 1` mode.
 //! The scalar mean `Σ m_p |e_p| / Σ m_p` ([`crate::DiscEccentricity::scalar_mean`]) has no
 //! `N^{−½}`: it stays at `⟨|δe_p|⟩`, between `1.6 s` and `2.3 s` for isotropic noise, however

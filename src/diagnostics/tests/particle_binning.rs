@@ -437,7 +437,7 @@ fn eccentricity_vector_floor_matches_ensemble() {
 /// A planted eccentric disk: 40 000 particles on ellipses of e = 0.1 with common periastron
 /// ϖ = 0.7, uniform mean anomaly, 1 % isotropic velocity noise. The eccentricity vector gives
 /// e and ϖ within 3σ of its floor (per component σ = (5 s²/2N)^½ from the particles; binned
-/// on 24 × 64 cells the same plus (Δr/r)²/12). The global m = 1 strength of the binned Σ is
+/// on 24 × 64 cells the same plus (Δr/r)²/12, and e read as W_1 e). The global m = 1 strength of the binned Σ is
 /// A_1 = W_1 e (the time average of cos ν on a Kepler orbit is −e), within 3σ(A_1) =
 /// 3((½ − W²e²)/N)^½, its crest at apastron ϖ + π within 3σ(φ_1); an A_1 read as e has the
 /// floor N^{−½}. Controls: a disk of e = 0.05 misses e and A_1 by > 10σ.
@@ -464,8 +464,12 @@ fn eccentric_disk_recovered_within_the_floor() {
     let sigma_c = eccentricity_vector_noise(nf, s, s, dr_over_r).component_sigma();
     let (sigma_a, sigma_phi) = planted_mode_sigmas(nf, e, 1, window);
     let (particles, cells, mode) = measure(&eccentric_disk(n, e, varpi, s, 21), &mut fourier);
-    for (what, d, sigma) in [("particles", particles, sigma_p), ("cells", cells, sigma_c)] {
-        let z_e = (d.eccentricity - e) / sigma;
+    // The particles read e; the cells W_1 e (the velocity's m = 1 part is cell-averaged).
+    for (what, d, sigma, expected) in [
+        ("particles", particles, sigma_p, e),
+        ("cells", cells, sigma_c, window * e),
+    ] {
+        let z_e = (d.eccentricity - expected) / sigma;
         let z_w = wrapped(d.longitude_of_periastron - varpi, 2.0 * PI) * e / sigma;
         assert!(
             z_e.abs() < 3.0 && z_w.abs() < 3.0,
