@@ -54,8 +54,9 @@
 //! `W_2 = 0.9984` (NGP) against `0.9968` (CIC), `W_8 = 0.974` against `0.949`. The noise is the
 //! other side: each particle adds a unit phasor `e^{−imφ_k}` (NGP) or a weighted pair of them
 //! (CIC), whose mean square is `1` (NGP) or `1 − (1 − cos mΔφ)/3` (CIC, averaged over the
-//! particle's place in its cell): at `m Δφ ≪ 1` the same. So at the modes measured (`m ≤ 8 ≪
-//! n_φ`) CIC halves nothing but doubles the bias. Kernel-weighted deposition (each particle
+//! particle's place in its cell): at `m Δφ ≪ 1` the same. So at the modes measured (`m ≤ 8`, `n_φ = 64`)
+//! CIC lowers the noise variance by `(1 − cos mΔφ)/3`, 0.6 % at `m = 2` and 10 % at `m = 8`,
+//! while doubling the bias, which (unlike the noise) does not average away over snapshots. Kernel-weighted deposition (each particle
 //! spread by its SPH kernel `W(|r − r_p|, h_p)`) is a CIC with a wider, `h`-dependent window:
 //! `A_m` is attenuated by the kernel's transform at wavenumber `m/r` (a bias growing as
 //! `(m h/r)²` that varies with the smoothing lengths across the disk, so that an SPH and a
@@ -138,13 +139,13 @@
 //! The cells' eccentricity is also biased low by the window: the `m = 1` velocity
 //! perturbation of an eccentric disk (`δv_r ∝ e sin(φ − ϖ)`, `δv_φ ∝ e cos(φ − ϖ)`) is
 //! averaged over each cell's `Δφ` as the density's is, so the binned disk reads `W_1 e`
-//! (`1 − 4·10⁻⁴` at `n_φ = 64`; measured `−4.1·10⁻⁵` at `e = 0.1` with 10⁶ particles, against
-//! `W_1 e − e = −4.0·10⁻⁵`), while the particles read `e` exactly.
+//! (`W_1 = 1 − 4.0·10⁻⁴` at `n_φ = 64`; 10⁶ particles of `e = 0.1` without velocity noise on
+//! 96 × 64 cells read `e − 4.1·10⁻⁵`, against `W_1 e − e = −4.0·10⁻⁵`), while the particles read `e` exactly.
 //!
 //! Numbers: `(5 s²/N)^{½}` for isotropic noise `s = σ/v_K`: a disk of 10⁵ particles with 1 %
 //! velocity noise has an eccentricity floor of 7·10⁻⁵, against 3·10⁻³ from its `m = 1` mode.
 //! The scalar mean `Σ m_p |e_p| / Σ m_p` ([`crate::DiscEccentricity::scalar_mean`]) has no
-//! `N^{−½}`: it stays at `⟨|δe_p|⟩`, between `1.6 s` and `2.3 s` for isotropic noise, however
+//! `N^{−½}`: it stays at `⟨|δe_p|⟩`, between `1.6 s` and `2.2 s` for isotropic noise, however
 //! many particles there are.
 //!
 //! # Reproducibility
