@@ -22,7 +22,7 @@
 //!   with `e` halved, and one turned by 0.5 rad, miss by more than 5σ.
 //!
 //! The `--quick` form uses 20 000 particles per planted disk and smaller ensembles (a fraction
-//! of a second); the full form 200 000 and ensembles five to eight times larger.
+//! of a second); the full form 200 000 and ensembles 8 (modes) and 5 (eccentricity) times larger (3 s).
 //!
 //! The problem is declared here, a child module of `validate` (which keeps the problem
 //! table), so that its targets sit beside the figures they test.
