@@ -1,5 +1,5 @@
 //! The α estimators measured on simulations: each problem runs real grid scenes through
-//! `roche run`'s own path (the run loop's samples, [`crate::disk_analysis::AlphaSampler`],
+//! `roche run`'s own path (the run loop's samples, [`roche_diagnostics::DiskAlphaSampler`],
 //! the window averages, `summary.json`) and compares the α they report with the α the run
 //! was given. All α are Shakura–Sunyaev normalised (`roche_diagnostics::alpha`).
 //!
@@ -245,9 +245,7 @@ pub fn planted_reynolds_figures(_quick: bool, dir: &Path) -> Result<Summary, Fai
     let (n_r, n_phi) = (mesh.n1, mesh.n2);
     let radius: Vec<f64> = mesh.centre1[mesh.interior1()].to_vec();
     // Inertial v_φ of the unperturbed rings, and κ = Ω = v_φ/r of each.
-    let inertial: Vec<f64> = (0..n_r * n_phi)
-        .map(|k| fields.velocity2[k] + mesh.frame_velocity(mesh.g1 + k / n_phi))
-        .collect();
+    let inertial = crate::grid_disk::inertial_v_phi(mesh, &fields.velocity2);
     let kappa: Vec<f64> = (0..n_r).map(|i| inertial[i * n_phi] / radius[i]).collect();
     std::fs::create_dir_all(dir)
         .map_err(|e| Failure::User(format!("cannot create {}: {e}", dir.display())))?;

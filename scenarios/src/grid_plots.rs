@@ -7,17 +7,39 @@
 //! Quantities are in code units, and the labels say so; labels passed in (panel labels,
 //! the y label) should therefore be given without units.
 
-use std::f64::consts::TAU;
+use std::f64::consts::{PI, TAU};
 use std::ops::Range;
 use std::path::Path;
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use roche_io::IoError;
+use roche_potential::Binary;
 
 use crate::plots::{colour, draw_legend, png};
 
 type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
+
+/// A line on the (x, y) plane.
+pub(crate) type Polyline = Vec<(f64, f64)>;
+
+/// The Roche lobe of `binary`'s primary and a circle of radius `r` about it, as map
+/// overlays.
+pub(crate) fn lobe_and_circle(binary: &Binary, r: f64) -> (Polyline, Polyline) {
+    let mut lobe: Polyline = binary
+        .roche_lobe_outline(360)
+        .into_iter()
+        .map(|[x, y]| (x, y))
+        .collect();
+    lobe.push(lobe[0]);
+    let circle = (0..=240)
+        .map(|k| {
+            let (s, c) = (2.0 * PI * k as f64 / 240.0).sin_cos();
+            (r * c, r * s)
+        })
+        .collect();
+    (lobe, circle)
+}
 
 /// Matplotlib's viridis sampled at t = 0, 0.1, …, 1.
 const VIRIDIS: [(u8, u8, u8); 11] = [

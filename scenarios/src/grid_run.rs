@@ -4,14 +4,18 @@
 //! momentum and angular momentum), `summary.json` and PNGs: a Σ map on the (x, y) plane for
 //! polar meshes, numerical-vs-exact profiles for a shock tube, the ring profiles for a
 //! viscous ring; for a binary, the Σ map in the corotating frame with the Roche lobe, and
-//! the time-averaged α and mode profiles (`alpha.png`, `modes.png`; see
-//! [`crate::binary_analysis`]); for a disk about a point mass with `diagnostics.annulus`,
-//! the α figures and the angular-momentum budget ([`crate::disk_analysis`]). The errors against an exact solution
+//! the time-averaged α and mode profiles (`alpha.png`, `modes.png`); for a disk about a
+//! point mass with `diagnostics.annulus`, the α figures and the angular-momentum budget.
+//! Both are measured by `roche-diagnostics` from the grid's cells
+//! ([`crate::grid_disk`]) and named for the summary by [`crate::disk_summary`]. The errors
+//! against an exact solution
 //! go into the summary: a shock tube's, and an acoustic mode's ([`crate::acoustic_analysis`]).
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+use roche_diagnostics::BinaryDiskFigures;
+use roche_diagnostics::binary_disk::M_MAX;
 use roche_grid::acoustic_mode::AcousticMode;
 use roche_grid::riemann::FaceState;
 use roche_grid::riemann::exact::{rarefaction_fans_adiabatic, sample_adiabatic};
@@ -23,13 +27,14 @@ use roche_potential::Binary;
 use roche_scene::{Disk, Gravity, Scene};
 
 use crate::Failure;
-use crate::binary_analysis::{BinaryAnalysis, BinaryFigures, M_MAX, lobe_and_circle};
-use crate::disk_analysis::DiskAnalysis;
-use crate::grid_plots::{self, Panel};
+use crate::disk_summary;
+use crate::grid_disk::{GridDiskFigures, GridDiskMeasurement, inertial_v_phi};
+use crate::grid_plots::{self, Panel, lobe_and_circle};
 use crate::plots;
 use crate::ring_analysis::{self, RingAnalysis, RingProfiles};
-use crate::run::{RunOutcome, prepare_dir};
-use crate::run_loop::{SeriesFile, file_attributes, run_figures, run_loop};
+use crate::run_loop::{
+    RunOutcome, SeriesFile, file_attributes, prepare_dir, run_figures, run_loop,
+};
 
 /// Runs a validated grid scene into `dir`.
 pub fn run_grid_scene(
@@ -51,8 +56,7 @@ pub fn run_grid_scene(
     let mut ring_profiles = Vec::new();
     let mut ring_angular_momenta = Vec::new();
     let mut times = Vec::new();
-    let mut analysis = BinaryAnalysis::new(scene, sim.mesh());
-    let mut disk = DiskAnalysis::new(scene, sim.mesh());
+    let mut measurement = GridDiskMeasurement::new(scene, sim.mesh());
     let started = Instant::now();
     let wall = run_loop(
         &mut sim,
@@ -66,11 +70,8 @@ pub fn run_grid_scene(
         &mut series,
         &mut |sim, series| {
             record(sim, series);
-            if let Some(a) = analysis.as_mut().filter(|a| a.wants(sim.time())) {
-                a.sample(sim.time(), &sim.fields());
-            }
-            if let Some(d) = disk.as_mut().filter(|d| d.wants(sim.time())) {
-                d.sample(sim.time(), &sim.fields());
+            if let Some(m) = measurement.as_mut().filter(|m| m.wants(sim.time())) {
+                m.sample(scene, sim.mesh(), sim.time(), &sim.fields());
             }
         },
         &mut |sim, k| {
@@ -79,12 +80,7 @@ pub fn run_grid_scene(
             ring_profiles.push(azimuthal_average(mesh.n2, &fields.density));
             if mesh.geometry == Geometry::Polar {
                 let radii = &mesh.centre1[mesh.interior1()];
-                let inertial: Vec<f64> = fields
-                    .velocity2
-                    .iter()
-                    .enumerate()
-                    .map(|(k, v)| v + mesh.rotation * radii[k / mesh.n2])
-                    .collect();
+                let inertial = inertial_v_phi(mesh, &fields.velocity2);
                 ring_angular_momenta.push(ring_angular_momentum(radii, &fields.density, &inertial));
             }
             times.push(sim.time());
@@ -236,12 +232,20 @@ pub fn run_grid_scene(
     if let Some(ring) = &ring {
         ring.push_figures(&mut summary);
     }
-    let binary = analysis
-        .as_ref()
-        .and_then(|a| a.finish(&last, &mut summary));
-    if let Some(d) = &disk {
-        d.finish(&mut summary);
-    }
+    let binary = match measurement
+        .as_mut()
+        .and_then(|m| m.finish(scene, mesh, &last))
+    {
+        Some(GridDiskFigures::Binary(b)) => {
+            disk_summary::push_binary(&mut summary, &b);
+            Some(*b)
+        }
+        Some(GridDiskFigures::PointMass(d)) => {
+            disk_summary::push_point_mass(&mut summary, &d);
+            None
+        }
+        None => None,
+    };
     roche_io::write_summary(&dir.join("summary.json"), &summary).map_err(io)?;
 
     if scene.output.plots {
@@ -277,6 +281,7 @@ pub fn run_grid_scene(
     Ok(RunOutcome {
         dir: dir.to_path_buf(),
         summary,
+        binary,
     })
 }
 
@@ -392,7 +397,7 @@ pub(crate) fn grid_figures(
 }
 
 /// The window-averaged profiles of a binary run and the radii marked on them, as plain
-/// slices: from [`BinaryFigures`] in a run, from `summary.json` in `roche plot`.
+/// slices: from [`BinaryDiskFigures`] in a run, from `summary.json` in `roche plot`.
 pub(crate) struct BinaryProfiles<'a> {
     /// Ring radii.
     pub radius: &'a [f64],
@@ -420,20 +425,19 @@ pub(crate) struct BinaryProfiles<'a> {
 
 impl<'a> BinaryProfiles<'a> {
     /// The profiles of a finished analysis, and the run's time series.
-    pub fn from_figures(b: &'a BinaryFigures, series: &'a Series) -> Self {
+    pub fn from_figures(b: &'a BinaryDiskFigures, series: &'a Series) -> Self {
         Self {
             radius: &b.radius,
             alpha_reynolds: &b.alpha.alpha_reynolds,
             alpha_mass_flux: &b.alpha.alpha_mass_flux,
             alpha_angular_momentum: &b.alpha.alpha_angular_momentum,
             transient_alpha_mass_flux: b
-                .transient_alpha
+                .transient
                 .as_ref()
-                .zip(b.transient_window)
-                .map(|(t, w)| (t.alpha_mass_flux.as_slice(), w)),
+                .map(|t| (t.profiles.alpha_mass_flux.as_slice(), t.window)),
             window: b.window,
             history: (&series.time, &series.mass),
-            mode_amplitude: b.mode_amplitude.iter().map(Vec::as_slice).collect(),
+            mode_amplitude: b.mode_amplitude[1..].iter().map(Vec::as_slice).collect(),
             annulus: b.annulus,
             resonance_31: b.radii.resonance_31,
             disk_radius: b.radii.disk,
@@ -717,14 +721,8 @@ fn write_snapshot(
             },
         },
     };
-    // The file's v_φ is inertial (its schema says so): add the mesh's frame velocity.
-    let n2 = mesh.n2;
-    let velocity2 = fields
-        .velocity2
-        .iter()
-        .enumerate()
-        .map(|(k, v)| v + mesh.frame_velocity(mesh.g1 + k / n2.max(1)))
-        .collect();
+    // The file's v_φ is inertial (its schema says so).
+    let velocity2 = inertial_v_phi(mesh, &fields.velocity2);
     let snap = GridSnapshot {
         time: sim.time(),
         coordinates,

@@ -4,28 +4,46 @@
 //! bad arguments, unwritable output), reported before any work starts; 3 a numerical failure
 //! during a run (the last good snapshot is kept).
 
-mod acoustic_analysis;
-mod alpha_validation;
-mod balance_validation;
-mod binary_analysis;
-mod diagnostic_validation;
-mod disk_analysis;
-mod grid_plots;
-mod grid_run;
-mod grid_validation;
+// The rooms of the program, each depending only on those below it:
+// - the commands: `run` (and `check`), `plot`, `info`, with the run loop they share and the
+//   failure every command reports;
+// - the solver adapters: each solver from a scene to a run directory (`grid_run`,
+//   `sph_run`, `snapshot_start`) and its state offered to `roche-diagnostics` (`grid_disk`,
+//   `ring_analysis`, `acoustic_analysis`), the figures named for `summary.json`
+//   (`disk_summary`);
+// - the studies: `validate` and its problems (`*_validation`), `sweep` (with the Spruit
+//   figures it fits, `spruit`), `study` (convergence);
+// - the plots, drawn from typed figures: `plots`, `grid_plots`, `sweep_plots`.
+mod failure;
 mod info;
-mod orbital_validation;
 mod plot;
-mod plots;
-mod ring_analysis;
-mod ring_validation;
 mod run;
 mod run_loop;
+
+mod acoustic_analysis;
+mod disk_summary;
+mod grid_disk;
+mod grid_run;
+mod ring_analysis;
 mod snapshot_start;
+mod sph_run;
+
+mod alpha_validation;
+mod balance_validation;
+mod diagnostic_validation;
+mod grid_validation;
+mod orbital_validation;
+mod ring_validation;
+mod spruit;
 mod study;
 mod sweep;
-mod sweep_plots;
 mod validate;
+
+mod grid_plots;
+mod plots;
+mod sweep_plots;
+
+pub use failure::Failure;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -186,32 +204,6 @@ fn main() -> ExitCode {
         Err(e) => {
             eprintln!("error: {e}");
             ExitCode::from(e.exit_code())
-        }
-    }
-}
-
-/// Why a command failed, and so its exit status.
-#[derive(Debug)]
-pub enum Failure {
-    /// The user's input is wrong (scene, arguments, output location): exit 2.
-    User(String),
-    /// The run's numbers went bad: exit 3.
-    Numerical(String),
-}
-
-impl Failure {
-    fn exit_code(&self) -> u8 {
-        match self {
-            Failure::User(_) => 2,
-            Failure::Numerical(_) => 3,
-        }
-    }
-}
-
-impl std::fmt::Display for Failure {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Failure::User(m) | Failure::Numerical(m) => f.write_str(m),
         }
     }
 }

@@ -2,7 +2,7 @@
 //!
 //! Reads `scene.toml` (the resolved scene), the `snap-NNNN.nc` snapshots, `series.nc` (SPH)
 //! and `summary.json` (the α and mode profiles of a binary grid run), and draws the same
-//! figures a fresh run draws, through the same functions ([`crate::run::sph_figures`],
+//! figures a fresh run draws, through the same functions ([`crate::sph_run::sph_figures`],
 //! [`crate::grid_run::grid_figures`]). Only PNG files are written (atomically); nothing
 //! else in the directory is touched. The figures are drawn whatever the scene's
 //! `output.plots` says: asking for them is the point of the command.
@@ -10,19 +10,17 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use roche_io::{
-    FigureValue, GridCoordinates, GridSnapshot, IoError, ParticleSnapshot, Series, Summary,
-    read_summary,
-};
+use roche_io::{GridCoordinates, GridSnapshot, IoError, ParticleSnapshot, Series, read_summary};
 use roche_scene::{Disk, Gravity, Scene};
 
 use crate::Failure;
+use crate::disk_summary::binary_profiles;
 use crate::grid_run::{
-    BinaryProfiles, GridPlotData, PlotMesh, azimuthal_average, grid_figures, ring_angular_momentum,
+    GridPlotData, PlotMesh, azimuthal_average, grid_figures, ring_angular_momentum,
     shock_tube_exact,
 };
 use crate::ring_analysis::{self, RingProfiles, RingSnapshot};
-use crate::run::sph_figures;
+use crate::sph_run::sph_figures;
 
 /// `roche plot`: redraws the PNGs of the run directory `run` and prints the files written.
 pub fn plot_command(run: &Path) -> Result<ExitCode, Failure> {
@@ -207,13 +205,9 @@ fn plot_grid(dir: &Path, scene: &Scene, snapshots: &[PathBuf]) -> Result<Vec<Pat
         Some(_) => Some(Series::read(&dir.join("series.nc")).map_err(user)?),
         None => None,
     };
-    let modes: Vec<&[f64]>;
     let binary = match (&summary, &series) {
         (Some(summary), Some(series)) => {
-            modes = (1..=4)
-                .map_while(|m| numbers(summary, &format!("mode_amplitude_m{m}_profile")))
-                .collect();
-            let profiles = binary_profiles(summary, &modes, series);
+            let profiles = binary_profiles(summary, series);
             if profiles.is_none() {
                 eprintln!(
                     "note: {} holds no window-averaged profiles (profile_radius, \
@@ -243,50 +237,4 @@ fn plot_grid(dir: &Path, scene: &Scene, snapshots: &[PathBuf]) -> Result<Vec<Pat
         },
     )
     .map_err(user)
-}
-
-/// The profiles of a binary run as its summary records them, or `None` where any is absent.
-fn binary_profiles<'a>(
-    summary: &'a Summary,
-    modes: &[&'a [f64]],
-    series: &'a Series,
-) -> Option<BinaryProfiles<'a>> {
-    let annulus = numbers(summary, "annulus")?;
-    let window = numbers(summary, "averaging_window")?;
-    if annulus.len() != 2 || window.len() != 2 || modes.is_empty() {
-        return None;
-    }
-    Some(BinaryProfiles {
-        radius: numbers(summary, "profile_radius")?,
-        alpha_reynolds: numbers(summary, "alpha_reynolds_profile")?,
-        alpha_mass_flux: numbers(summary, "alpha_mass_flux_profile")?,
-        alpha_angular_momentum: numbers(summary, "alpha_angular_momentum_profile")?,
-        transient_alpha_mass_flux: numbers(summary, "transient_alpha_mass_flux_profile")
-            .zip(numbers(summary, "transient_window"))
-            .filter(|(_, w)| w.len() == 2)
-            .map(|(values, w)| (values, [w[0], w[1]])),
-        window: [window[0], window[1]],
-        history: (&series.time, &series.mass),
-        mode_amplitude: modes.to_vec(),
-        annulus: [annulus[0], annulus[1]],
-        resonance_31: number(summary, "resonance_radius_31")?,
-        disk_radius: number(summary, "disk_radius"),
-    })
-}
-
-/// The list of numbers called `name` in `summary`.
-fn numbers<'a>(summary: &'a Summary, name: &str) -> Option<&'a [f64]> {
-    match &summary.get(name)?.value {
-        FigureValue::Numbers(values) => Some(values),
-        _ => None,
-    }
-}
-
-/// The number called `name` in `summary`.
-fn number(summary: &Summary, name: &str) -> Option<f64> {
-    match summary.get(name)?.value {
-        FigureValue::Number(x) => Some(x),
-        FigureValue::Integer(k) => Some(k as f64),
-        _ => None,
-    }
 }

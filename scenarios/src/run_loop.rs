@@ -4,14 +4,26 @@
 //! and, on a numerical failure, a series written up to the failure and the name of the last
 //! good snapshot.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressStyle};
+use roche_diagnostics::BinaryDiskFigures;
 use roche_io::{AttrValue, Format, Series, Summary, snapshot_file_name};
 use roche_scene::Scene;
 
 use crate::Failure;
+
+/// What a finished run leaves behind.
+pub struct RunOutcome {
+    /// The run directory.
+    pub dir: PathBuf,
+    /// Every headline figure (also in `summary.json`).
+    pub summary: Summary,
+    /// The typed figures of a binary disk, where the run measured one (what sweeps and
+    /// plots read; `summary` holds them as named for `summary.json`).
+    pub binary: Option<BinaryDiskFigures>,
+}
 
 /// Samples of the time series per run, at least (rounded up to a multiple of the snapshots).
 const SERIES_SAMPLES: usize = 200;
@@ -192,4 +204,36 @@ pub(crate) fn run_figures(
         "s",
         "wall-clock time of building the initial state",
     );
+}
+
+/// Creates the run directory and removes a previous run's files from it (only the kinds of
+/// file a run writes), so that every file present belongs to this run.
+pub(crate) fn prepare_dir(dir: &Path) -> Result<(), Failure> {
+    std::fs::create_dir_all(dir).map_err(|e| {
+        Failure::User(format!(
+            "cannot create the run directory {}: {e}",
+            dir.display()
+        ))
+    })?;
+    let entries = std::fs::read_dir(dir).map_err(|e| {
+        Failure::User(format!(
+            "cannot read the run directory {}: {e}",
+            dir.display()
+        ))
+    })?;
+    for entry in entries.flatten() {
+        let name = entry.file_name().to_string_lossy().into_owned();
+        let ours = (name.starts_with("snap-") && name.ends_with(".nc"))
+            || name.ends_with(".png")
+            || ["series.nc", "summary.json", "scene.toml"].contains(&name.as_str());
+        if ours {
+            std::fs::remove_file(entry.path()).map_err(|e| {
+                Failure::User(format!(
+                    "cannot remove the old {}: {e}",
+                    entry.path().display()
+                ))
+            })?;
+        }
+    }
+    Ok(())
 }

@@ -43,14 +43,10 @@ pub struct Resolution {
     pub overrides: Vec<String>,
 }
 
-/// The least-squares slope of `ln y` against `ln x`, negated: the order of convergence.
+/// The least-squares slope of `ln y` against `ln x`, negated: the order of convergence
+/// (`NaN` where an error is not positive and finite).
 pub fn convergence_order(x: &[f64], y: &[f64]) -> f64 {
-    let n = x.len() as f64;
-    let (lx, ly): (Vec<f64>, Vec<f64>) = x.iter().zip(y).map(|(a, b)| (a.ln(), b.ln())).unzip();
-    let (mx, my) = (lx.iter().sum::<f64>() / n, ly.iter().sum::<f64>() / n);
-    let sxy: f64 = lx.iter().zip(&ly).map(|(a, b)| (a - mx) * (b - my)).sum();
-    let sxx: f64 = lx.iter().map(|a| (a - mx).powi(2)).sum();
-    -sxy / sxx
+    -roche_diagnostics::log_log_slope(x, y)
 }
 
 /// Runs every variant at every resolution under `dir/<label>/n<cells>`, and writes the
@@ -152,6 +148,7 @@ pub fn run_study(study: &Study, origin: &str, dir: &Path) -> Result<RunOutcome, 
     Ok(RunOutcome {
         dir: dir.to_path_buf(),
         summary,
+        binary: None,
     })
 }
 

@@ -15,8 +15,8 @@
 //! sweep exits with status 3 (2 if a variant was refused for a user error found only when it
 //! started, e.g. an unwritable directory).
 //!
-//! For disk scenes whose summaries carry the Spruit figures (`mach_number`,
-//! `pitch_angle_degrees`, `alpha_reynolds`, `alpha_mass_flux`, `alpha_angular_momentum`),
+//! For binary-disk scenes, whose runs return the typed Spruit figures ([`crate::spruit`]: the
+//! Mach number, the m = 2 pitch angle and the three α),
 //! `sweep.json` gets `"fits"`: the power-law slope d ln α / d ln M of each α, and the pitch
 //! angle over its linear WKB value atan(2 / (√3 M)) (m = 2, Ω ≫ Ω_orb), per variant and on
 //! average. The three α are Shakura–Sunyaev normalised alike (`roche_diagnostics::alpha`:
@@ -29,38 +29,15 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
+use roche_diagnostics::{PowerLaw, power_law_fit};
 use roche_io::{FigureValue, Summary};
 use roche_scene::Scene;
+use serde_json::{Map, Value, json};
 
 use crate::Failure;
 use crate::run::run_scene;
+use crate::spruit::{ALPHAS, MACH, PITCH, SpruitFigures, wkb_pitch_degrees};
 use crate::sweep_plots;
-
-/// The disk Mach number v_K / c (a scalar summary figure).
-pub(crate) const MACH: &str = "mach_number";
-/// The measured spiral pitch angle in degrees (a scalar summary figure).
-pub(crate) const PITCH: &str = "pitch_angle_degrees";
-/// The three α measurements (scalar summary figures, all Shakura–Sunyaev normalised), in
-/// plotting order.
-pub(crate) const ALPHAS: [&str; 3] = [
-    "alpha_reynolds",
-    "alpha_mass_flux",
-    "alpha_angular_momentum",
-];
-/// Prefactor of the scaling α ≈ 2.7 M⁻³ = 0.1 (3/M)³ from Hennebelle, Lesur & Fromang (2016,
-/// A&A 590, A22, abstract): α ∝ (h/r)³ with α ≈ 0.1 at h/r ≈ 1/3, and h/r = 1/M. Whether their
-/// α is the Shakura–Sunyaev coefficient or a stress over the pressure (a factor 3/2) is not
-/// checked here, so the line is an order of magnitude only.
-pub(crate) const ALPHA_SCALING_PREFACTOR: f64 = 2.7;
-/// Exponent of that scaling.
-pub(crate) const ALPHA_SCALING_SLOPE: f64 = -3.0;
-
-/// The linear WKB pitch angle of an m = 2 tidal wave in a Keplerian disk of Mach number `mach`,
-/// in degrees: tan i = 2 / (√3 M), from the WKB dispersion relation
-/// m²(Ω − Ω_p)² = κ² + k²c² with κ = Ω ≫ Ω_p.
-pub(crate) fn wkb_pitch_degrees(mach: f64) -> f64 {
-    (2.0 / (3.0f64.sqrt() * mach)).atan().to_degrees()
-}
 
 /// One `--vary`: a dotted scene key and the values it takes, as typed.
 #[derive(Debug, Clone, PartialEq)]
@@ -168,48 +145,9 @@ pub fn variant_dir_name(index: usize, count: usize, pairs: &[(String, String)]) 
     format!("{index:0width$}-{}", label.join(","))
 }
 
-/// A least-squares power law `y = prefactor · x^slope`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PowerLaw {
-    /// d ln y / d ln x.
-    pub slope: f64,
-    /// y at x = 1.
-    pub prefactor: f64,
-    /// The points fitted (those with x and y positive and finite).
-    pub points: usize,
-}
-
-/// Fits `ln y = ln A + s ln x` by least squares over the pairs with `x` and `y` positive and
-/// finite; `None` with fewer than two such points or when they share one `x`.
-pub fn power_law_fit(x: &[f64], y: &[f64]) -> Option<PowerLaw> {
-    let logs: Vec<(f64, f64)> = x
-        .iter()
-        .zip(y)
-        .filter(|&(&a, &b)| a.is_finite() && a > 0.0 && b.is_finite() && b > 0.0)
-        .map(|(a, b)| (a.ln(), b.ln()))
-        .collect();
-    if logs.len() < 2 {
-        return None;
-    }
-    let n = logs.len() as f64;
-    let mx = logs.iter().map(|p| p.0).sum::<f64>() / n;
-    let my = logs.iter().map(|p| p.1).sum::<f64>() / n;
-    let sxx: f64 = logs.iter().map(|p| (p.0 - mx).powi(2)).sum();
-    let sxy: f64 = logs.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
-    if sxx <= 1e-300 {
-        return None;
-    }
-    let slope = sxy / sxx;
-    Some(PowerLaw {
-        slope,
-        prefactor: (my - slope * mx).exp(),
-        points: logs.len(),
-    })
-}
-
 /// How one variant ended.
 enum Status {
-    Ok(Summary),
+    Ok(Summary, Option<SpruitFigures>),
     /// Its numbers went bad (or the run panicked): the others go on.
     Failed(String),
     /// A user error found only when the variant started (e.g. an unwritable directory).
@@ -225,14 +163,11 @@ struct VariantResult {
 }
 
 impl VariantResult {
-    /// The scalar figure `name`, if the variant finished and reports it (finite or not).
+    /// The Spruit figure `name` ([`MACH`], [`PITCH`], one of [`ALPHAS`]), if the variant
+    /// finished and measured it (finite or not).
     fn scalar(&self, name: &str) -> Option<f64> {
-        let Status::Ok(summary) = &self.status else {
-            return None;
-        };
-        match summary.get(name).map(|f| &f.value) {
-            Some(FigureValue::Number(v)) => Some(*v),
-            Some(FigureValue::Integer(k)) => Some(*k as f64),
+        match &self.status {
+            Status::Ok(_, Some(spruit)) => spruit.get(name),
             _ => None,
         }
     }
@@ -334,7 +269,7 @@ pub fn sweep_command(
 
     let failed = results
         .iter()
-        .filter(|r| !matches!(r.status, Status::Ok(_)))
+        .filter(|r| !matches!(r.status, Status::Ok(..)))
         .count();
     let refused = results
         .iter()
@@ -386,7 +321,10 @@ fn run_all(
                     }));
                     let wall_seconds = t0.elapsed().as_secs_f64();
                     let status = match outcome {
-                        Ok(Ok(outcome)) => Status::Ok(outcome.summary),
+                        Ok(Ok(outcome)) => {
+                            let spruit = outcome.binary.as_ref().and_then(SpruitFigures::of);
+                            Status::Ok(outcome.summary, spruit)
+                        }
                         Ok(Err(Failure::Numerical(m))) => Status::Failed(m),
                         Ok(Err(Failure::User(m))) => Status::Refused(m),
                         Err(panic) => Status::Failed(format!(
@@ -396,7 +334,7 @@ fn run_all(
                     };
                     let finished = done.fetch_add(1, Ordering::Relaxed) + 1;
                     match &status {
-                        Status::Ok(_) => eprintln!(
+                        Status::Ok(..) => eprintln!(
                             "[{finished}/{count}] variant {index} ({label}): done in {wall_seconds:.2} s"
                         ),
                         Status::Failed(m) | Status::Refused(m) => {
@@ -469,114 +407,43 @@ fn fits(results: &[VariantResult]) -> Fits {
     Fits { alphas, pitch }
 }
 
-/// A JSON value, written by hand (the crate keeps to the dependencies it has).
-enum Json {
-    Null,
-    Bool(bool),
-    Int(i64),
-    Num(f64),
-    Str(String),
-    Arr(Vec<Json>),
-    Obj(Vec<(String, Json)>),
+/// A finite number as JSON, `null` otherwise (JSON has no NaN or infinity).
+fn number(v: f64) -> Value {
+    if v.is_finite() { json!(v) } else { Value::Null }
 }
 
-impl Json {
-    fn num(v: f64) -> Json {
-        if v.is_finite() {
-            Json::Num(v)
-        } else {
-            Json::Null
-        }
+/// An override's value as the scene reads it: a number, a boolean or text.
+fn typed(raw: &str) -> Value {
+    if let Ok(k) = raw.parse::<i64>() {
+        return json!(k);
     }
-
-    fn str(s: impl Into<String>) -> Json {
-        Json::Str(s.into())
+    if let Some(v) = raw.parse::<f64>().ok().filter(|v| v.is_finite()) {
+        return json!(v);
     }
-
-    /// An override's value as the scene reads it: a number, a boolean or text.
-    fn typed(raw: &str) -> Json {
-        if let Ok(k) = raw.parse::<i64>() {
-            return Json::Int(k);
-        }
-        if let Some(v) = raw.parse::<f64>().ok().filter(|v| v.is_finite()) {
-            return Json::Num(v);
-        }
-        match raw {
-            "true" => Json::Bool(true),
-            "false" => Json::Bool(false),
-            _ => {
-                let unquoted = raw
-                    .strip_prefix('"')
-                    .and_then(|s| s.strip_suffix('"'))
-                    .unwrap_or(raw);
-                Json::str(unquoted)
-            }
-        }
-    }
-
-    fn write(&self, out: &mut String, indent: usize) {
-        let pad = |out: &mut String, n: usize| out.extend(std::iter::repeat_n(' ', n));
-        match self {
-            Json::Null => out.push_str("null"),
-            Json::Bool(b) => out.push_str(if *b { "true" } else { "false" }),
-            Json::Int(k) => out.push_str(&k.to_string()),
-            Json::Num(v) => out.push_str(&format!("{v:?}")),
-            Json::Str(s) => write_json_string(out, s),
-            Json::Arr(items) if items.is_empty() => out.push_str("[]"),
-            Json::Obj(items) if items.is_empty() => out.push_str("{}"),
-            Json::Arr(items) => {
-                let flat = items
-                    .iter()
-                    .all(|j| !matches!(j, Json::Arr(_) | Json::Obj(_)));
-                if flat {
-                    out.push('[');
-                    for (i, item) in items.iter().enumerate() {
-                        if i > 0 {
-                            out.push_str(", ");
-                        }
-                        item.write(out, indent);
-                    }
-                    out.push(']');
-                } else {
-                    out.push_str("[\n");
-                    for (i, item) in items.iter().enumerate() {
-                        pad(out, indent + 2);
-                        item.write(out, indent + 2);
-                        out.push_str(if i + 1 < items.len() { ",\n" } else { "\n" });
-                    }
-                    pad(out, indent);
-                    out.push(']');
-                }
-            }
-            Json::Obj(items) => {
-                out.push_str("{\n");
-                for (i, (key, item)) in items.iter().enumerate() {
-                    pad(out, indent + 2);
-                    write_json_string(out, key);
-                    out.push_str(": ");
-                    item.write(out, indent + 2);
-                    out.push_str(if i + 1 < items.len() { ",\n" } else { "\n" });
-                }
-                pad(out, indent);
-                out.push('}');
-            }
+    match raw {
+        "true" => Value::Bool(true),
+        "false" => Value::Bool(false),
+        _ => {
+            let unquoted = raw
+                .strip_prefix('"')
+                .and_then(|s| s.strip_suffix('"'))
+                .unwrap_or(raw);
+            json!(unquoted)
         }
     }
 }
 
-fn write_json_string(out: &mut String, s: &str) {
-    out.push('"');
-    for ch in s.chars() {
-        match ch {
-            '"' => out.push_str("\\\""),
-            '\\' => out.push_str("\\\\"),
-            '\n' => out.push_str("\\n"),
-            '\t' => out.push_str("\\t"),
-            c if (c as u32) < 0x20 => out.push_str(&format!("\\u{:04x}", c as u32)),
-            c => out.push(c),
-        }
-    }
-    out.push('"');
+/// The scalar figures of a summary, in its order.
+fn scalar_figures(summary: &Summary) -> Map<String, Value> {
+    summary
+        .entries
+        .iter()
+        .filter_map(|f| match f.value {
+            FigureValue::Number(v) => Some((f.name.clone(), number(v))),
+            FigureValue::Integer(k) => Some((f.name.clone(), json!(k))),
+            FigureValue::Numbers(_) | FigureValue::Text(_) => None,
+        })
+        .collect()
 }
 
 /// The text of `sweep.json`.
@@ -588,128 +455,88 @@ fn sweep_json(
     fits: &Fits,
     dir: &Path,
 ) -> String {
-    let vary_json = Json::Arr(
-        vary.iter()
-            .map(|v| {
-                Json::Obj(vec![
-                    ("key".into(), Json::str(&v.key)),
-                    (
-                        "values".into(),
-                        Json::Arr(v.values.iter().map(|s| Json::typed(s)).collect()),
-                    ),
-                ])
-            })
-            .collect(),
-    );
-    let variants_json = Json::Arr(
-        results
-            .iter()
-            .enumerate()
-            .map(|(index, r)| {
-                let rel_dir = r.dir.strip_prefix(dir).unwrap_or(&r.dir);
-                let mut fields = vec![
-                    ("index".into(), Json::Int(index as i64)),
-                    (
-                        "overrides".into(),
-                        Json::Obj(
-                            r.pairs
-                                .iter()
-                                .map(|(k, v)| (k.clone(), Json::typed(v)))
-                                .collect(),
-                        ),
-                    ),
-                    ("dir".into(), Json::str(rel_dir.display().to_string())),
-                ];
-                match &r.status {
-                    Status::Ok(summary) => {
-                        fields.push(("status".into(), Json::str("ok")));
-                        fields.push(("wall_seconds".into(), Json::num(r.wall_seconds)));
-                        let figures = summary
-                            .entries
-                            .iter()
-                            .filter_map(|f| match f.value {
-                                FigureValue::Number(v) => Some((f.name.clone(), Json::num(v))),
-                                FigureValue::Integer(k) => Some((f.name.clone(), Json::Int(k))),
-                                FigureValue::Numbers(_) | FigureValue::Text(_) => None,
-                            })
-                            .collect();
-                        fields.push(("figures".into(), Json::Obj(figures)));
-                    }
-                    Status::Failed(m) | Status::Refused(m) => {
-                        fields.push(("status".into(), Json::str("failed")));
-                        let kind = if matches!(r.status, Status::Refused(_)) {
-                            "user"
-                        } else {
-                            "numerical"
-                        };
-                        fields.push(("failure".into(), Json::str(kind)));
-                        fields.push(("message".into(), Json::str(m)));
-                        fields.push(("wall_seconds".into(), Json::num(r.wall_seconds)));
-                        fields.push(("figures".into(), Json::Obj(Vec::new())));
-                    }
-                }
-                Json::Obj(fields)
-            })
-            .collect(),
-    );
-    let mut fit_fields: Vec<(String, Json)> = fits
-        .alphas
+    let vary_json: Vec<Value> = vary
         .iter()
-        .map(|(name, law)| {
-            (
-                (*name).to_owned(),
-                Json::Obj(vec![
-                    ("slope".into(), Json::num(law.slope)),
-                    ("prefactor".into(), Json::num(law.prefactor)),
-                    ("points".into(), Json::Int(law.points as i64)),
-                    (
-                        "reference".into(),
-                        Json::str(
-                            "alpha = 2.7 M^-3 (Hennebelle et al. 2016; their normalisation not checked: order of magnitude only); our alphas are Shakura-Sunyaev normalised",
-                        ),
-                    ),
-                ]),
-            )
+        .map(|v| json!({"key": v.key, "values": v.values.iter().map(|s| typed(s)).collect::<Vec<_>>()}))
+        .collect();
+    let variants_json: Vec<Value> = results
+        .iter()
+        .enumerate()
+        .map(|(index, r)| {
+            let rel_dir = r.dir.strip_prefix(dir).unwrap_or(&r.dir);
+            let overrides: Map<String, Value> =
+                r.pairs.iter().map(|(k, v)| (k.clone(), typed(v))).collect();
+            let mut fields = json!({
+                "index": index,
+                "overrides": overrides,
+                "dir": rel_dir.display().to_string(),
+            });
+            let extra = match &r.status {
+                Status::Ok(summary, _) => json!({
+                    "status": "ok",
+                    "wall_seconds": number(r.wall_seconds),
+                    "figures": scalar_figures(summary),
+                }),
+                Status::Failed(m) | Status::Refused(m) => json!({
+                    "status": "failed",
+                    "failure": if matches!(r.status, Status::Refused(_)) { "user" } else { "numerical" },
+                    "message": m,
+                    "wall_seconds": number(r.wall_seconds),
+                    "figures": {},
+                }),
+            };
+            if let (Value::Object(f), Value::Object(e)) = (&mut fields, extra) {
+                f.extend(e);
+            }
+            fields
         })
         .collect();
+    let mut fit_fields = Map::new();
+    for (name, law) in &fits.alphas {
+        fit_fields.insert(
+            (*name).to_owned(),
+            json!({
+                "slope": number(law.slope),
+                "prefactor": number(law.prefactor),
+                "points": law.points,
+                "reference": "alpha = 2.7 M^-3 (Hennebelle et al. 2016; their normalisation not checked: order of magnitude only); our alphas are Shakura-Sunyaev normalised",
+            }),
+        );
+    }
     if !fits.pitch.is_empty() {
         let ratios: Vec<f64> = fits.pitch.iter().map(|p| p.2 / p.3).collect();
         let mean = ratios.iter().sum::<f64>() / ratios.len() as f64;
-        let per_variant = fits
+        let per_variant: Vec<Value> = fits
             .pitch
             .iter()
             .zip(&ratios)
             .map(|(&(index, m, measured, wkb), &ratio)| {
-                Json::Obj(vec![
-                    ("index".into(), Json::Int(index as i64)),
-                    (MACH.into(), Json::num(m)),
-                    (PITCH.into(), Json::num(measured)),
-                    ("wkb_degrees".into(), Json::num(wkb)),
-                    ("pitch_over_wkb".into(), Json::num(ratio)),
-                ])
+                json!({
+                    "index": index,
+                    MACH: number(m),
+                    PITCH: number(measured),
+                    "wkb_degrees": number(wkb),
+                    "pitch_over_wkb": number(ratio),
+                })
             })
             .collect();
-        fit_fields.push((
+        fit_fields.insert(
             PITCH.into(),
-            Json::Obj(vec![
-                (
-                    "wkb".into(),
-                    Json::str("atan(2 / (sqrt(3) M)) in degrees (linear WKB, m = 2)"),
-                ),
-                ("pitch_over_wkb".into(), Json::Arr(per_variant)),
-                ("mean_pitch_over_wkb".into(), Json::num(mean)),
-            ]),
-        ));
+            json!({
+                "wkb": "atan(2 / (sqrt(3) M)) in degrees (linear WKB, m = 2)",
+                "pitch_over_wkb": per_variant,
+                "mean_pitch_over_wkb": number(mean),
+            }),
+        );
     }
-    let doc = Json::Obj(vec![
-        ("scene".into(), Json::str(name)),
-        ("vary".into(), vary_json),
-        ("variants".into(), variants_json),
-        ("wall_seconds".into(), Json::num(total_wall)),
-        ("fits".into(), Json::Obj(fit_fields)),
-    ]);
-    let mut text = String::new();
-    doc.write(&mut text, 0);
+    let doc = json!({
+        "scene": name,
+        "vary": vary_json,
+        "variants": variants_json,
+        "wall_seconds": number(total_wall),
+        "fits": fit_fields,
+    });
+    let mut text = serde_json::to_string_pretty(&doc).expect("a JSON value serialises");
     text.push('\n');
     text
 }
@@ -752,7 +579,7 @@ fn print_table(
         for ((_, value), w) in r.pairs.iter().zip(&widths) {
             row.push_str(&format!("  {value:<w$}"));
         }
-        let status = if matches!(r.status, Status::Ok(_)) {
+        let status = if matches!(r.status, Status::Ok(..)) {
             "ok"
         } else {
             "FAILED"
@@ -793,7 +620,7 @@ fn draw_plots(dir: &Path, vary: &[Vary], results: &[VariantResult]) -> Result<()
             let points: Vec<(f64, f64)> = xs
                 .iter()
                 .zip(results)
-                .filter(|(_, r)| matches!(r.status, Status::Ok(_)))
+                .filter(|(_, r)| matches!(r.status, Status::Ok(..)))
                 .map(|(&x, r)| (x, r.wall_seconds))
                 .collect();
             if !points.is_empty() {
@@ -829,37 +656,6 @@ fn draw_plots(dir: &Path, vary: &[Vary], results: &[VariantResult]) -> Result<()
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn power_law_fit_recovers_an_exact_law() {
-        let m = [2.0, 5.0, 10.0, 20.0, 50.0, 100.0];
-        let alpha: Vec<f64> = m.iter().map(|&x| 2.7 * f64::powf(x, -3.0)).collect();
-        let law = power_law_fit(&m, &alpha).expect("six positive points");
-        assert!((law.slope + 3.0).abs() < 1e-12, "slope {}", law.slope);
-        assert!(
-            (law.prefactor / 2.7 - 1.0).abs() < 1e-12,
-            "{}",
-            law.prefactor
-        );
-        assert_eq!(law.points, 6);
-    }
-
-    #[test]
-    fn power_law_fit_skips_non_positive_values() {
-        let law = power_law_fit(&[1.0, 2.0, 3.0, 4.0], &[0.5, -1.0, f64::NAN, 0.5 * 16.0])
-            .expect("two usable points");
-        assert_eq!(law.points, 2);
-        assert!((law.slope - 2.0).abs() < 1e-12);
-        assert!(power_law_fit(&[1.0, 2.0], &[1.0, 0.0]).is_none());
-        assert!(power_law_fit(&[3.0, 3.0], &[1.0, 2.0]).is_none());
-    }
-
-    #[test]
-    fn wkb_pitch_matches_the_references_table() {
-        // tan i = 2/(√3 M): i = 6.6 degrees at M = 10, 3.3 degrees at M = 20.
-        assert!((wkb_pitch_degrees(10.0) - 6.6).abs() < 0.05);
-        assert!((wkb_pitch_degrees(20.0) - 3.3).abs() < 0.05);
-    }
 
     #[test]
     fn vary_lists_split_at_top_level_commas() {
@@ -898,7 +694,7 @@ mod tests {
     }
 
     /// Synthetic disk variants: α_R = 2.7 M^-3 exactly, α_M = 0.5 M^-2 with one non-positive
-    /// value, α_J missing, the pitch angle 1.2 × WKB; one variant failed.
+    /// value, α_J not measured (NaN), the pitch angle 1.2 × WKB; one variant failed.
     fn disk_results() -> Vec<VariantResult> {
         let mut results: Vec<VariantResult> = [5.0, 10.0, 20.0, 40.0]
             .iter()
@@ -906,16 +702,18 @@ mod tests {
             .map(|(i, &m)| {
                 let mut summary = Summary::new();
                 summary.push(MACH, m, "1", "");
-                summary.push(PITCH, 1.2 * wkb_pitch_degrees(m), "deg", "");
-                summary.push(ALPHAS[0], 2.7 * f64::powi(m, -3), "1", "");
-                let alpha_m = if i == 1 { 0.0 } else { 0.5 / (m * m) };
-                summary.push(ALPHAS[1], alpha_m, "1", "");
                 summary.push("alpha_reynolds_profile", vec![0.1, 0.2], "1", "");
                 summary.push("steps", 10_i64, "1", "");
+                let alpha_m = if i == 1 { 0.0 } else { 0.5 / (m * m) };
+                let spruit = SpruitFigures {
+                    mach: m,
+                    pitch_degrees: Some(1.2 * wkb_pitch_degrees(m)),
+                    alphas: [2.7 * f64::powi(m, -3), alpha_m, f64::NAN],
+                };
                 VariantResult {
                     pairs: vec![("eos.sound_speed".into(), format!("{}", 1.0 / m))],
                     dir: PathBuf::from(format!("sw/{i}")),
-                    status: Status::Ok(summary),
+                    status: Status::Ok(summary, Some(spruit)),
                     wall_seconds: 0.5 + i as f64,
                 }
             })
@@ -955,6 +753,8 @@ mod tests {
         );
         assert!(text.contains("\"dir\": \"0\""), "{text}");
         assert!(text.contains("\"steps\": 10\n"), "{text}");
+        let doc: serde_json::Value = serde_json::from_str(&text).expect("sweep.json parses");
+        assert_eq!(doc["variants"][4]["figures"], serde_json::json!({}));
         assert!(!text.contains("alpha_reynolds_profile"), "{text}");
 
         let dir = tempfile::tempdir().unwrap();
@@ -967,14 +767,13 @@ mod tests {
 
     #[test]
     fn overrides_are_typed_in_json() {
-        let mut out = String::new();
-        Json::Arr(
-            ["50", "0.05", "1e-3", "osher", "true", "\"q\"", "inf"]
-                .iter()
-                .map(|s| Json::typed(s))
-                .collect(),
-        )
-        .write(&mut out, 0);
-        assert_eq!(out, r#"[50, 0.05, 0.001, "osher", true, "q", "inf"]"#);
+        let typed: Vec<Value> = ["50", "0.05", "1e-3", "osher", "true", "\"q\"", "inf"]
+            .iter()
+            .map(|s| typed(s))
+            .collect();
+        assert_eq!(
+            serde_json::to_string(&typed).unwrap(),
+            r#"[50,0.05,0.001,"osher",true,"q","inf"]"#
+        );
     }
 }

@@ -17,7 +17,7 @@ use plotters::prelude::*;
 use roche_io::IoError;
 
 use crate::plots::{colour, draw_legend, png};
-use crate::sweep::{ALPHA_SCALING_PREFACTOR, ALPHA_SCALING_SLOPE, wkb_pitch_degrees};
+use crate::spruit::{ALPHA_SCALING_PREFACTOR, ALPHA_SCALING_SLOPE, wkb_pitch_degrees};
 
 type Area<'a> = DrawingArea<BitMapBackend<'a>, Shift>;
 

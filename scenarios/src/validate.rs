@@ -1363,7 +1363,11 @@ pub fn validate_command(
                     .map_err(|e| Failure::User(format!("cannot create {}: {e}", dir.display())))?;
                 roche_io::write_summary(&dir.join("summary.json"), &summary)
                     .map_err(|e| Failure::User(e.to_string()))?;
-                crate::run::RunOutcome { dir, summary }
+                crate::run::RunOutcome {
+                    dir,
+                    summary,
+                    binary: None,
+                }
             }
         };
         for t in problem.targets {
@@ -1407,26 +1411,13 @@ pub fn validate_command(
     })
 }
 
-fn json_number(v: f64) -> String {
+/// A finite number as JSON, `null` otherwise (JSON has no NaN or infinity).
+fn json_number(v: f64) -> serde_json::Value {
     if v.is_finite() {
-        format!("{v:e}")
+        serde_json::json!(v)
     } else {
-        "null".into()
+        serde_json::Value::Null
     }
-}
-
-fn json_string(s: &str) -> String {
-    let mut out = String::from("\"");
-    for ch in s.chars() {
-        match ch {
-            '"' => out.push_str("\\\""),
-            '\\' => out.push_str("\\\\"),
-            c if (c as u32) < 0x20 => out.push_str(&format!("\\u{:04x}", c as u32)),
-            c => out.push(c),
-        }
-    }
-    out.push('"');
-    out
 }
 
 /// `{"quick": .., "problems": {name: {"run_dir": .., "checks": [..], "figures": {..}}}}`.
@@ -1435,55 +1426,47 @@ fn verdicts_json(
     results: &[(&Problem, crate::run::RunOutcome)],
     quick: bool,
 ) -> String {
-    let mut out = format!("{{\n  \"quick\": {quick},\n  \"problems\": {{\n");
-    for (i, (problem, outcome)) in results.iter().enumerate() {
-        out.push_str(&format!(
-            "    {}: {{\n      \"run_dir\": {},\n      \"checks\": [\n",
-            json_string(problem.name),
-            json_string(&outcome.dir.display().to_string())
-        ));
-        let mine: Vec<&Verdict> = verdicts
-            .iter()
-            .filter(|v| v.problem == problem.name)
-            .collect();
-        for (j, v) in mine.iter().enumerate() {
-            out.push_str(&format!(
-                "        {{\"figure\": {}, \"value\": {}, \"target\": {}, \"pass\": {}, \"why\": {}}}{}\n",
-                json_string(v.figure),
-                json_number(v.value),
-                json_string(&v.target),
-                v.pass,
-                json_string(v.why),
-                if j + 1 < mine.len() { "," } else { "" }
-            ));
-        }
-        out.push_str("      ],\n      \"figures\": {\n");
-        let n = outcome.summary.entries.len();
-        for (j, f) in outcome.summary.entries.iter().enumerate() {
-            let value = match &f.value {
-                FigureValue::Number(v) => json_number(*v),
-                FigureValue::Numbers(v) => format!(
-                    "[{}]",
-                    v.iter()
-                        .map(|x| json_number(*x))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                ),
-                FigureValue::Text(t) => json_string(t),
-                FigureValue::Integer(k) => k.to_string(),
-            };
-            out.push_str(&format!(
-                "        {}: {}{}\n",
-                json_string(&f.name),
-                value,
-                if j + 1 < n { "," } else { "" }
-            ));
-        }
-        out.push_str(&format!(
-            "      }}\n    }}{}\n",
-            if i + 1 < results.len() { "," } else { "" }
-        ));
-    }
-    out.push_str("  }\n}\n");
-    out
+    use serde_json::{Map, Value, json};
+    let problems: Map<String, Value> = results
+        .iter()
+        .map(|(problem, outcome)| {
+            let checks: Vec<Value> = verdicts
+                .iter()
+                .filter(|v| v.problem == problem.name)
+                .map(|v| {
+                    json!({
+                        "figure": v.figure,
+                        "value": json_number(v.value),
+                        "target": v.target,
+                        "pass": v.pass,
+                        "why": v.why,
+                    })
+                })
+                .collect();
+            let figures: Map<String, Value> = outcome
+                .summary
+                .entries
+                .iter()
+                .map(|f| {
+                    let value = match &f.value {
+                        FigureValue::Number(v) => json_number(*v),
+                        FigureValue::Numbers(v) => v.iter().map(|x| json_number(*x)).collect(),
+                        FigureValue::Text(t) => json!(t),
+                        FigureValue::Integer(k) => json!(k),
+                    };
+                    (f.name.clone(), value)
+                })
+                .collect();
+            let problem_json = json!({
+                "run_dir": outcome.dir.display().to_string(),
+                "checks": checks,
+                "figures": figures,
+            });
+            (problem.name.to_owned(), problem_json)
+        })
+        .collect();
+    let doc = json!({"quick": quick, "problems": problems});
+    let mut text = serde_json::to_string_pretty(&doc).expect("a JSON value serialises");
+    text.push('\n');
+    text
 }

@@ -85,6 +85,7 @@ use rayon::prelude::*;
 use realfft::{RealFftPlanner, RealToComplex};
 use roche_potential::eccentricity_vector;
 
+use crate::line_fit::line_fit;
 use crate::summation::NeumaierSum;
 
 /// Highest mode of [`AzimuthalFourier::new`] (where `n_phi ≥ 16`): `m = 0…8`.
@@ -725,7 +726,7 @@ pub struct LogSpiralFit {
 
 /// Least-squares logarithmic-spiral fit over the given radii: the crest longitudes
 /// `phase` of an m-armed pattern are unwrapped ([`unwrap_phase`]) and fitted by
-/// `φ_0 = φ_1 + b ln r` (unweighted ordinary least squares, mean-centred), and the
+/// `φ_0 = φ_1 + b ln r` (unweighted ordinary least squares, [`line_fit`]), and the
 /// pitch angle is `tan i = 1/|b|`, trailing for `b < 0`. Pass sub-slices for a radial
 /// range.
 ///
@@ -737,26 +738,12 @@ pub fn fit_log_spiral(radii: &[f64], phase: &[f64], m: usize) -> LogSpiralFit {
     assert!(radii.len() >= 2, "a spiral fit needs at least two radii");
     check_radii(radii);
     let unwrapped = unwrap_phase(phase, m);
-    let n = radii.len() as f64;
     let ln_r: Vec<f64> = radii.iter().map(|r| r.ln()).collect();
-    let s_mean = ln_r.iter().sum::<f64>() / n;
-    let f_mean = unwrapped.iter().sum::<f64>() / n;
-    let (mut sff, mut sfs) = (0.0, 0.0);
-    for (&s, &f) in ln_r.iter().zip(&unwrapped) {
-        sff += (s - s_mean) * (s - s_mean);
-        sfs += (s - s_mean) * (f - f_mean);
-    }
-    let slope = sfs / sff;
-    let intercept = f_mean - slope * s_mean;
-    let residual2: f64 = ln_r
-        .iter()
-        .zip(&unwrapped)
-        .map(|(&s, &f)| (f - intercept - slope * s).powi(2))
-        .sum();
+    let fit = line_fit(&ln_r, &unwrapped);
     LogSpiralFit {
-        pitch: PitchAngle::from_slope(slope),
-        phase_at_unit_radius: wrap(intercept, 2.0 * PI / m as f64),
-        rms_residual: (residual2 / n).sqrt(),
+        pitch: PitchAngle::from_slope(fit.slope),
+        phase_at_unit_radius: wrap(fit.intercept, 2.0 * PI / m as f64),
+        rms_residual: fit.rms,
     }
 }
 

@@ -21,7 +21,7 @@
 //! - [`pair_torque`]: the torque particles outside a circle exert on those inside, the
 //!   angular-momentum flux of a particle disk measured in its pair forces.
 //! - [`steadiness`]: whether a time series is quasi-steady over a window (halves, trend and
-//!   last quarter), and [`line_fit`], the least-squares line it uses.
+//!   last quarter), and [`line_fit`], the least-squares line (and power law) of every fit.
 //! - [`viscosity_fit`]: the effective viscosity `ν ≥ 0` of a run, fitted to a sequence of
 //!   profiles with its uncertainty, reported as `ν_eff / ν_input`.
 //! - [`conserved`]: total mass, linear momentum and angular momentum, summed
@@ -35,6 +35,14 @@
 //!   quantity), time-averaged over a window, the angular-momentum budget closed over an
 //!   annulus, and the disk radius beside r₃₁ and the truncation radius (three α, since Ju,
 //!   Stone & Zhu 2016, ApJ 823, 81, show they differ for shock-driven accretion).
+//! - [`polar_disk_view`]: the solver-neutral input of the run-long disk measurements, the
+//!   fields of one state on a polar mesh about the accretor as `ndarray` views (the grid's
+//!   cells, or particles binned onto the mesh).
+//! - [`disk_alpha`]: the α of a run sampled over its averaging windows, and their ring means
+//!   and angular-momentum budget over an annulus.
+//! - [`binary_disk`]: the measurement of a disk in a binary over a run, returned as typed
+//!   figures: α, `A_m(r)`, pitch, pattern drift, radii, eccentricity, the quasi-steady test.
+//! - [`least_squares`]: linear least squares by QR (the only module that calls `faer`).
 //! - Numerical building blocks: [`bessel`] (exponentially scaled I_ν for real order,
 //!   negative orders included), [`quadrature`] (Gauss–Legendre), [`gauss_hermite`]
 //!   (Gauss–Hermite, for Gaussian averages), [`summation`]
@@ -47,11 +55,15 @@
 pub mod alpha;
 pub mod azimuthal_modes;
 pub mod bessel;
+pub mod binary_disk;
 pub mod conserved;
+pub mod disk_alpha;
 pub mod gauss_hermite;
 pub mod guiding_centre;
+pub mod least_squares;
 pub mod line_fit;
 pub mod pair_torque;
+pub mod polar_disk_view;
 pub mod profile;
 pub mod quadrature;
 pub mod ring;
@@ -70,11 +82,19 @@ pub use azimuthal_modes::{
     polar_disc_eccentricity, unwrap_phase, wkb_tan_pitch, wkb_tan_pitch_keplerian,
 };
 pub use bessel::bessel_i_scaled;
+pub use binary_disk::{
+    AnnulusFigures, BinaryDiskAccumulator, BinaryDiskFigures, BinaryDiskSettings, TransientAlpha,
+};
 pub use conserved::{angular_momentum, linear_momentum, total_mass};
+pub use disk_alpha::{
+    AnnulusAlpha, AnnulusBudget, DiskAlphaFigures, DiskAlphaSampler, DiskAlphaSettings, ring_mean,
+    rows_within,
+};
 pub use gauss_hermite::GaussHermite;
 pub use guiding_centre::{guiding_centre_radii, guiding_centre_radius};
-pub use line_fit::{LineFit, line_fit};
+pub use line_fit::{LineFit, PowerLaw, line_fit, log_log_slope, power_law_fit};
 pub use pair_torque::torque_through_circles;
+pub use polar_disk_view::PolarDiskView;
 pub use profile::{RadialBins, annulus_surface_density, l1_error};
 pub use quadrature::GaussLegendre;
 pub use ring::{

@@ -1,0 +1,523 @@
+//! The one serializer of the disk measurements: the typed figures of
+//! [`roche_diagnostics::binary_disk`] and [`roche_diagnostics::disk_alpha`] named, with units
+//! and descriptions, for `summary.json`, and the binary profiles `roche plot` draws read back
+//! from it. Every key of those figures is spelled here and nowhere else.
+
+use roche_diagnostics::{
+    AlphaProfiles, AnnulusAlpha, BinaryDiskFigures, DiskAlphaFigures, DiskRadii, Winding,
+};
+use roche_io::{FigureValue, Series, Summary};
+
+use crate::grid_run::BinaryProfiles;
+
+/// The figures of a binary disk, in the order a reader meets them.
+pub(crate) fn push_binary(summary: &mut Summary, b: &BinaryDiskFigures) {
+    push_window(summary, b.window, b.samples);
+    push_radii(summary, &b.radii, b.annulus);
+    let Some(o) = &b.outer else {
+        return;
+    };
+    for (name, value, what) in [
+        (
+            "disk_mass_change",
+            o.disk_mass.halves,
+            "|<M>_2nd half - <M>_1st half| / <M>_1st half of the window, M the mass inside the annulus's edge",
+        ),
+        (
+            "disk_mass_trend",
+            o.disk_mass.trend,
+            "the change of M over the window by a straight-line fit, / <M> (signed)",
+        ),
+        (
+            "disk_mass_last_quarter_change",
+            o.disk_mass.last_quarter,
+            "(<M>_last quarter - <M>) / <M> over the window (signed)",
+        ),
+        (
+            "m2_strength_change",
+            o.m2_strength.halves,
+            "the same for the m = 2 strength: the annulus's mean over rings of |c_2|/c_0",
+        ),
+        (
+            "m2_strength_trend",
+            o.m2_strength.trend,
+            "the change of the m = 2 strength over the window by a straight-line fit, / its mean (signed)",
+        ),
+        (
+            "m2_strength_last_quarter_change",
+            o.m2_strength.last_quarter,
+            "(<m = 2 strength>_last quarter - its mean) / its mean over the window (signed)",
+        ),
+    ] {
+        summary.push(name, value, "1", what);
+    }
+    summary.push(
+        "quasi_steady",
+        if o.quasi_steady { "yes" } else { "no" },
+        "",
+        "whether, for both the disk mass and the m = 2 strength, the change between the window's halves, the straight-line trend over it and the last quarter's departure from its mean are all below 0.1",
+    );
+    summary.push(
+        "m2_pattern_drift_degrees",
+        o.m2_pattern_drift.to_degrees(),
+        "deg",
+        "turn of the annulus's m = 2 pattern over the window (straight-line fit of its least-squares rotation from the window-mean pattern; 0 for a pattern stationary in the binary frame)",
+    );
+    summary.push(
+        "m2_pattern_scatter_degrees",
+        o.m2_pattern_scatter.to_degrees(),
+        "deg",
+        "rms scatter of that rotation about the fit",
+    );
+    summary.push(
+        "dominant_mode",
+        o.dominant_mode as i64,
+        "1",
+        "the m in 1..8 with the most window-averaged power <|c_m|^2>/<c_0>^2 in the annulus",
+    );
+    summary.push(
+        "m2_power_fraction",
+        o.m2_power_fraction,
+        "1",
+        "the m = 2 share of that non-axisymmetric power",
+    );
+    summary.push(
+        "mode_power_outer",
+        o.mode_power.clone(),
+        "1",
+        "ring-mean <|c_m|^2>/<c_0>^2 in the annulus for m = 1..8",
+    );
+    summary.push(
+        "mach_number",
+        o.mach_number,
+        "1",
+        "v_K / c at the annulus's mid radius (geometric mean of its edges), c^2 = gamma <P>/<Sigma> (gamma = 1 isothermal)",
+    );
+    if let Some(fit) = &o.spiral {
+        summary.push(
+            "pitch_angle_degrees",
+            fit.pitch.pitch.to_degrees(),
+            "deg",
+            "pitch angle of the m = 2 spiral: log-spiral fit of the window-mean crest longitude over the annulus",
+        );
+        summary.push(
+            "spiral_winding",
+            match fit.pitch.winding {
+                Winding::Trailing => "trailing",
+                Winding::Leading => "leading",
+                Winding::Radial => "radial",
+            },
+            "",
+            "sense of the m = 2 spiral in the prograde disk",
+        );
+        summary.push(
+            "pitch_fit_rms_degrees",
+            fit.rms_residual.to_degrees(),
+            "deg",
+            "rms residual of the crest longitude about the log-spiral fit",
+        );
+    }
+    if let Some(pitch) = o.pitch_wkb {
+        summary.push(
+            "pitch_angle_wkb_degrees",
+            pitch.to_degrees(),
+            "deg",
+            "linear WKB pitch angle of an m = 2 wave with pattern speed Omega_orb at the mid radius",
+        );
+    }
+    push_alpha_figures(summary, &o.alpha);
+    if let Some(inner) = o.alpha_mass_flux_inner {
+        summary.push(
+            "alpha_mass_flux_inner",
+            inner,
+            "1",
+            "the same alpha_M over [0.2, 0.4] x the disk radius",
+        );
+    }
+    if let Some((t, outer)) = b
+        .transient
+        .as_ref()
+        .and_then(|t| t.outer.as_ref().map(|o| (t, o)))
+    {
+        let [t0, t1] = t.window;
+        summary.push(
+            "transient_window",
+            vec![t0, t1],
+            "T",
+            "diagnostics.transient_window: the disk's adjustment from its initial state",
+        );
+        for (name, value, what) in [
+            ("transient_alpha_reynolds", outer.alpha_reynolds, "alpha_R"),
+            (
+                "transient_alpha_mass_flux",
+                outer.alpha_mass_flux,
+                "alpha_M",
+            ),
+            (
+                "transient_alpha_angular_momentum",
+                outer.alpha_angular_momentum,
+                "alpha_J",
+            ),
+            ("transient_mass_inflow_rate", outer.mass_inflow_rate, "Mdot"),
+        ] {
+            summary.push(
+                name,
+                value,
+                if name.ends_with("rate") { "M T-1" } else { "1" },
+                format!("ring mean over the annulus of {what} averaged over the transient window"),
+            );
+        }
+        for (name, values, what) in [
+            (
+                "transient_alpha_mass_flux_profile",
+                &t.profiles.alpha_mass_flux,
+                "alpha_M",
+            ),
+            (
+                "transient_alpha_angular_momentum_profile",
+                &t.profiles.alpha_angular_momentum,
+                "alpha_J",
+            ),
+        ] {
+            summary.push(
+                name,
+                values.clone(),
+                "1",
+                format!("{what} per ring, averaged over the transient window"),
+            );
+        }
+    }
+    push_alpha_profiles(summary, &b.alpha, Some(&o.alpha));
+    for (m, values) in b.mode_amplitude.iter().enumerate().skip(1).take(4) {
+        summary.push(
+            format!("mode_amplitude_m{m}_profile"),
+            values.clone(),
+            "1",
+            format!("window-averaged <|c_m|^2>^(1/2) / <c_0> per ring, m = {m}"),
+        );
+    }
+    summary.push(
+        "surface_density_profile",
+        b.alpha.sigma.clone(),
+        "M L-2",
+        "window-averaged <Sigma> per ring",
+    );
+    summary.push(
+        "disc_eccentricity",
+        o.eccentricity.eccentricity,
+        "1",
+        "mass-weighted eccentricity vector of the final disk inside the annulus's edge",
+    );
+    summary.push(
+        "m1_strength",
+        o.m1_strength,
+        "1",
+        "global m = 1 strength A_1 of the final disk inside the annulus's edge",
+    );
+    summary.push(
+        "disc_eccentricity_window_mean",
+        o.eccentricity_window_mean,
+        "1",
+        "window mean of e = |sum m e_vec| / sum m inside the annulus's edge, e_vec the two-body eccentricity vector of each cell about the primary from its inertial velocity",
+    );
+    summary.push(
+        "eccentricity_history",
+        o.eccentricity_history.clone(),
+        "1",
+        "that e at each state averaged (the times are sample_times)",
+    );
+    summary.push(
+        "sample_times",
+        b.times.clone(),
+        "T",
+        "the times of the states averaged in the window",
+    );
+    summary.push(
+        "m1_strength_window_mean",
+        o.m1_strength_window_mean,
+        "1",
+        "window mean of the global m = 1 strength A_1 inside the annulus's edge",
+    );
+    summary.push(
+        "mode_amplitude_outer",
+        o.mode_amplitude.clone(),
+        "1",
+        "ring mean over the annulus of the window-averaged A_m = <|c_m|^2>^(1/2) / <c_0> for m = 1..8",
+    );
+    if let Some(a3) = b.m3_amplitude_at_resonance_31 {
+        summary.push(
+            "mode_amplitude_m3_at_resonance_31",
+            a3,
+            "1",
+            "window-averaged A_3 at the 3:1 resonance radius (linear between ring centres)",
+        );
+    }
+    summary.push(
+        "mass_beyond_resonance_31",
+        b.mass_beyond_resonance_31,
+        "M",
+        "window-averaged mass on the mesh beyond the 3:1 resonance radius",
+    );
+    summary.push(
+        "mass_fraction_beyond_resonance_31",
+        b.mass_fraction_beyond_resonance_31,
+        "1",
+        "that mass over the window-averaged mass on the mesh",
+    );
+}
+
+/// The figures of a disk about a point mass over `diagnostics.annulus`.
+pub(crate) fn push_point_mass(summary: &mut Summary, d: &DiskAlphaFigures) {
+    push_window(summary, d.window, d.alpha.samples);
+    summary.push(
+        "annulus",
+        d.annulus.to_vec(),
+        "L",
+        "the annulus the alpha figures average over (diagnostics.annulus)",
+    );
+    if let Some(outer) = &d.outer {
+        push_alpha_figures(summary, outer);
+    }
+    push_alpha_profiles(summary, &d.alpha, d.outer.as_ref());
+    summary.push(
+        "averaging_window_orbits",
+        d.window_orbits,
+        "1",
+        "the window's length in orbital periods at the annulus's outer edge",
+    );
+    summary.push(
+        "surface_density_profile",
+        d.alpha.sigma.clone(),
+        "M L-2",
+        "window-averaged <Sigma> per ring",
+    );
+}
+
+fn push_window(summary: &mut Summary, [t0, t1]: [f64; 2], samples: usize) {
+    summary.push(
+        "averaging_window",
+        vec![t0, t1],
+        "T",
+        "the window [t0, t1] the diagnostics average over (diagnostics.average_from to run.t_end)",
+    );
+    summary.push(
+        "averaging_samples",
+        samples as i64,
+        "1",
+        "states averaged in the window (the time-series samples inside it)",
+    );
+}
+
+fn push_radii(summary: &mut Summary, radii: &DiskRadii, outer: [f64; 2]) {
+    if let Some(r) = radii.disk {
+        summary.push(
+            "disk_radius",
+            r,
+            "L",
+            "where the window-averaged <Sigma> falls to diagnostics.edge_fraction of its peak",
+        );
+    }
+    summary.push(
+        "resonance_radius_31",
+        radii.resonance_31,
+        "L",
+        "the 3:1 resonance radius",
+    );
+    summary.push(
+        "truncation_radius_paczynski",
+        radii.truncation_paczynski,
+        "L",
+        "Paczynski's tidal truncation radius 0.60/(1+q)",
+    );
+    summary.push(
+        "truncation_radius_lobe",
+        radii.truncation_lobe,
+        "L",
+        "the truncation radius 0.9 R_L1",
+    );
+    summary.push(
+        "annulus",
+        vec![outer[0], outer[1]],
+        "L",
+        "the annulus the alpha, mode and pitch figures average over (diagnostics.annulus, default [0.5, 0.9] x the disk radius: the outer disk)",
+    );
+}
+
+/// The ring means over the annulus of the three α, the stress over the pressure, the
+/// viscous α and the angular-momentum budget.
+fn push_alpha_figures(summary: &mut Summary, a: &AnnulusAlpha) {
+    for (name, value, what) in [
+        (
+            "alpha_reynolds",
+            a.alpha_reynolds,
+            "Reynolds alpha (2/3) <Sigma dv_r dv_phi>/<Sigma c^2> (Shakura-Sunyaev normalised)",
+        ),
+        (
+            "alpha_mass_flux",
+            a.alpha_mass_flux,
+            "mass-flux alpha Mdot Omega_K (1 - (r_in/r)^1/2) / (3 pi <Sigma c^2>)",
+        ),
+        (
+            "alpha_angular_momentum",
+            a.alpha_angular_momentum,
+            "angular-momentum-flux alpha (2 pi r^2 W - T(<r)) / (3 pi r^2 <Sigma c^2>): the resolved transport against the tidal torque, after Ju et al. 2016",
+        ),
+        (
+            "reynolds_stress_over_pressure",
+            a.reynolds_stress_over_pressure,
+            "<Sigma dv_r dv_phi>/<Sigma c^2> = (3/2) alpha_R (stress over pressure, not an alpha)",
+        ),
+    ] {
+        summary.push(
+            name,
+            value,
+            "1",
+            format!("ring mean over the annulus of the window-averaged {what}"),
+        );
+    }
+    if let Some(alpha_nu) = a.alpha_viscous {
+        summary.push(
+            "alpha_viscous",
+            alpha_nu,
+            "1",
+            "ring mean over the annulus of the window-averaged viscous alpha F_nu / (3 pi r^2 <Sigma c^2>), F_nu = -2 pi r^2 <tau_rphi> of the fields' shear with the scene's nu",
+        );
+    }
+    summary.push(
+        "mass_inflow_rate",
+        a.mass_inflow_rate,
+        "M T-1",
+        "ring mean over the annulus of the window-averaged Mdot = -(closed integral of Sigma v_r r dphi) (> 0 inflow)",
+    );
+    let Some(budget) = &a.budget else {
+        return;
+    };
+    summary.push(
+        "angular_momentum_budget_closure",
+        budget.closure,
+        "1",
+        "ring mean of |residual| / ring mean of |Mdot l + C| over the annulus: the share of the angular momentum the inflow sheds that no measured stress (Reynolds, tidal, explicit viscous) or storage carries (C closes the budget at the annulus's inner edge)",
+    );
+    for (name, value, what) in [
+        (
+            "alpha_budget_advective",
+            budget.advective,
+            "(Mdot l + C) / (3 pi r^2 <Sigma c^2>): what the inflow sheds, as an alpha",
+        ),
+        (
+            "alpha_budget_storage",
+            budget.storage,
+            "the change of the angular momentum inside r over the window / (3 pi r^2 <Sigma c^2>)",
+        ),
+        (
+            "alpha_budget_residual",
+            budget.residual,
+            "the residual / (3 pi r^2 <Sigma c^2>): alpha_budget_advective - alpha_angular_momentum - alpha_viscous - alpha_budget_storage",
+        ),
+    ] {
+        summary.push(
+            name,
+            value,
+            "1",
+            format!("ring mean over the annulus of {what}"),
+        );
+    }
+}
+
+/// The α profiles of the window (and the viscous α and the budget's profiles where
+/// measured over an annulus).
+fn push_alpha_profiles(summary: &mut Summary, alpha: &AlphaProfiles, outer: Option<&AnnulusAlpha>) {
+    summary.push(
+        "profile_radius",
+        alpha.radius.clone(),
+        "L",
+        "ring radii of the profiles below",
+    );
+    for (name, values, what) in [
+        ("alpha_reynolds_profile", &alpha.alpha_reynolds, "alpha_R"),
+        ("alpha_mass_flux_profile", &alpha.alpha_mass_flux, "alpha_M"),
+        (
+            "alpha_angular_momentum_profile",
+            &alpha.alpha_angular_momentum,
+            "alpha_J",
+        ),
+    ] {
+        summary.push(
+            name,
+            values.clone(),
+            "1",
+            format!("window-averaged {what} per ring"),
+        );
+    }
+    if let Some(alpha_nu) = &alpha.alpha_viscous {
+        summary.push(
+            "alpha_viscous_profile",
+            alpha_nu.clone(),
+            "1",
+            "window-averaged alpha_nu per ring",
+        );
+    }
+    if let Some(budget) = outer.and_then(|o| o.budget.as_ref()) {
+        summary.push(
+            "alpha_budget_advective_profile",
+            budget.advective_profile.clone(),
+            "1",
+            "the budget's Mdot l + C per ring, as an alpha (C taken at the annulus's inner edge)",
+        );
+        summary.push(
+            "alpha_budget_residual_profile",
+            budget.residual_profile.clone(),
+            "1",
+            "the budget's residual per ring, as an alpha",
+        );
+    }
+}
+
+/// The profiles of a binary run as its summary records them (for `roche plot`), or `None`
+/// where any is absent.
+pub(crate) fn binary_profiles<'a>(
+    summary: &'a Summary,
+    series: &'a Series,
+) -> Option<BinaryProfiles<'a>> {
+    let annulus = numbers(summary, "annulus")?;
+    let window = numbers(summary, "averaging_window")?;
+    let modes: Vec<&[f64]> = (1..=4)
+        .map_while(|m| numbers(summary, &format!("mode_amplitude_m{m}_profile")))
+        .collect();
+    if annulus.len() != 2 || window.len() != 2 || modes.is_empty() {
+        return None;
+    }
+    Some(BinaryProfiles {
+        radius: numbers(summary, "profile_radius")?,
+        alpha_reynolds: numbers(summary, "alpha_reynolds_profile")?,
+        alpha_mass_flux: numbers(summary, "alpha_mass_flux_profile")?,
+        alpha_angular_momentum: numbers(summary, "alpha_angular_momentum_profile")?,
+        transient_alpha_mass_flux: numbers(summary, "transient_alpha_mass_flux_profile")
+            .zip(numbers(summary, "transient_window"))
+            .filter(|(_, w)| w.len() == 2)
+            .map(|(values, w)| (values, [w[0], w[1]])),
+        window: [window[0], window[1]],
+        history: (&series.time, &series.mass),
+        mode_amplitude: modes,
+        annulus: [annulus[0], annulus[1]],
+        resonance_31: number(summary, "resonance_radius_31")?,
+        disk_radius: number(summary, "disk_radius"),
+    })
+}
+
+/// The list of numbers called `name` in `summary`.
+fn numbers<'a>(summary: &'a Summary, name: &str) -> Option<&'a [f64]> {
+    match &summary.get(name)?.value {
+        FigureValue::Numbers(values) => Some(values),
+        _ => None,
+    }
+}
+
+/// The number called `name` in `summary`.
+fn number(summary: &Summary, name: &str) -> Option<f64> {
+    match summary.get(name)?.value {
+        FigureValue::Number(x) => Some(x),
+        FigureValue::Integer(k) => Some(k as f64),
+        _ => None,
+    }
+}

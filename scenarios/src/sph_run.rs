@@ -1,0 +1,226 @@
+//! `roche run` for an SPH scene: the particle solver from scene to run directory
+//! (`scene.toml`, particle snapshots, `series.nc`, `summary.json` with the conservation
+//! and ring figures, PNGs).
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use roche_diagnostics::conserved::{angular_momentum, linear_momentum, total_mass};
+use roche_io::{AttrValue, Format, ParticleSnapshot, Series, Summary, snapshot_file_name};
+use roche_scene::Scene;
+use roche_sph::Simulation;
+
+use crate::Failure;
+use crate::plots;
+use crate::ring_analysis::{self, RingAnalysis, RingSnapshot};
+use crate::run_loop::{
+    RunOutcome, SeriesFile, file_attributes, prepare_dir, run_figures, run_loop,
+};
+
+/// Runs a validated SPH scene into `dir` in the NetCDF `format`.
+pub fn run_sph_scene(
+    scene: &Scene,
+    origin: &str,
+    dir: &Path,
+    progress: bool,
+    format: Format,
+) -> Result<RunOutcome, Failure> {
+    let built = Instant::now();
+    let mut sim = Simulation::new(scene).map_err(|e| Failure::User(format!("{origin}: {e}")))?;
+    prepare_dir(dir)?;
+    let io = |e: roche_io::IoError| Failure::User(e.to_string());
+    roche_io::write_text_atomic(&dir.join("scene.toml"), &scene.to_toml()).map_err(io)?;
+
+    let meta = file_attributes(scene, "sph");
+    let n_snap = scene.run.snapshots;
+    let mut series = Series::default();
+    let mut impulses: Vec<[f64; 2]> = Vec::new();
+    let mut ring_snaps = Vec::with_capacity(n_snap + 1);
+    let p0 = sim.particles();
+    let momentum_scale: f64 = (0..p0.len())
+        .map(|i| p0.mass[i] * p0.vx[i].hypot(p0.vy[i]))
+        .sum();
+    let started = Instant::now();
+    let wall = run_loop(
+        &mut sim,
+        scene,
+        &SeriesFile {
+            dir,
+            meta: &meta,
+            format,
+        },
+        progress,
+        &mut series,
+        &mut |sim, series| record(sim, series, &mut impulses),
+        &mut |sim, k| write_snapshot(sim, dir, k, &meta, format, &mut ring_snaps),
+    )?;
+
+    let mut summary = Summary::new();
+    run_figures(
+        &mut summary,
+        scene,
+        "sph",
+        sim.steps(),
+        wall,
+        (started - built).as_secs_f64(),
+    );
+    summary.push("particles", sim.len() as i64, "1", "particle count");
+    summary.push(
+        "particle_steps_per_second",
+        sim.len() as f64 * sim.steps() as f64 / wall,
+        "1/s",
+        "particle updates per wall-clock second",
+    );
+    summary.push(
+        "mean_neighbours",
+        sim.mean_neighbours(),
+        "1",
+        "mean neighbours within the kernel support at the end (self excluded)",
+    );
+    conservation_figures(&series, &impulses, momentum_scale, &mut summary);
+
+    let smoothing = scene.sph.as_ref().map_or(0.0, |s| s.h);
+    let ring = ring_analysis::analyse(
+        scene,
+        ring_analysis::RingProfiles::Particles {
+            snaps: &ring_snaps,
+            smoothing,
+        },
+    );
+    if let Some(ring) = &ring {
+        ring.push_figures(&mut summary);
+    }
+    roche_io::write_summary(&dir.join("summary.json"), &summary).map_err(io)?;
+    if scene.output.plots {
+        sph_figures(dir, scene, ring.as_ref(), &series, &ring_snaps).map_err(io)?;
+    }
+    Ok(RunOutcome {
+        dir: dir.to_path_buf(),
+        summary,
+        binary: None,
+    })
+}
+
+/// Draws an SPH run's PNGs into `dir` from its data: `ring.png` (the ring measurement of a
+/// ring scene), `conservation.png` (the time series) and `particles.png` (the first and last
+/// of `snaps`, the snapshots in order). `roche run` hands it what it measured, `roche plot`
+/// what it read back. Returns the files written.
+pub(crate) fn sph_figures(
+    dir: &Path,
+    scene: &Scene,
+    ring: Option<&RingAnalysis>,
+    series: &Series,
+    snaps: &[RingSnapshot],
+) -> Result<Vec<PathBuf>, roche_io::IoError> {
+    let mut written = Vec::new();
+    if let Some(ring) = ring {
+        let path = dir.join("ring.png");
+        plots::ring_profiles(&path, scene, ring)?;
+        written.push(path);
+    }
+    let path = dir.join("conservation.png");
+    plots::conservation(&path, series)?;
+    written.push(path);
+    if !snaps.is_empty() {
+        let path = dir.join("particles.png");
+        plots::particles(&path, snaps)?;
+        written.push(path);
+    }
+    Ok(written)
+}
+
+fn record(sim: &Simulation, series: &mut Series, impulses: &mut Vec<[f64; 2]>) {
+    impulses.push(sim.external_impulse());
+    let p = sim.particles();
+    let [px, py] = linear_momentum(&p.mass, &p.vx, &p.vy);
+    series.time.push(sim.time());
+    series.mass.push(total_mass(&p.mass));
+    series.momentum_x.push(px);
+    series.momentum_y.push(py);
+    series
+        .angular_momentum
+        .push(angular_momentum(&p.mass, &p.x, &p.y, &p.vx, &p.vy));
+    series.dissipation_rate.push(sim.dissipation_rate());
+}
+
+fn write_snapshot(
+    sim: &Simulation,
+    dir: &Path,
+    index: usize,
+    meta: &[(String, AttrValue)],
+    format: Format,
+    ring_snaps: &mut Vec<RingSnapshot>,
+) -> Result<(), Failure> {
+    let (ax, ay) = by_id(sim);
+    let p = sim.particles().in_id_order();
+    let snap = ParticleSnapshot {
+        time: sim.time(),
+        x: p.x,
+        y: p.y,
+        vx: p.vx,
+        vy: p.vy,
+        mass: p.mass,
+        h: p.h,
+        density: p.density,
+    };
+    snap.write(&dir.join(snapshot_file_name(index)), meta, format)
+        .map_err(|e| Failure::User(e.to_string()))?;
+    ring_snaps.push(RingSnapshot {
+        time: snap.time,
+        x: snap.x,
+        y: snap.y,
+        vx: snap.vx,
+        vy: snap.vy,
+        mass: snap.mass,
+        ax,
+        ay,
+    });
+    Ok(())
+}
+
+/// The accelerations of the last force evaluation in particle-id order.
+fn by_id(sim: &Simulation) -> (Vec<f64>, Vec<f64>) {
+    let (ax, ay) = sim.accelerations();
+    let id = &sim.particles().id;
+    let (mut x, mut y) = (vec![0.0; ax.len()], vec![0.0; ay.len()]);
+    for (i, &k) in id.iter().enumerate() {
+        x[k as usize] = ax[i];
+        y[k as usize] = ay[i];
+    }
+    (x, y)
+}
+
+/// Drift figures over every sample of the series.
+fn conservation_figures(
+    series: &Series,
+    impulses: &[[f64; 2]],
+    momentum_scale: f64,
+    summary: &mut Summary,
+) {
+    let l0 = series.angular_momentum[0];
+    let m0 = series.mass[0];
+    let (p0x, p0y) = (series.momentum_x[0], series.momentum_y[0]);
+    let max_over = |f: &dyn Fn(usize) -> f64| (0..series.time.len()).map(f).fold(0.0, f64::max);
+    summary.push(
+        "angular_momentum_rel_drift",
+        max_over(&|i| ((series.angular_momentum[i] - l0) / l0).abs()),
+        "1",
+        "max |L(t) - L(0)| / |L(0)| over the run",
+    );
+    summary.push(
+        "linear_momentum_drift",
+        max_over(&|i| {
+            let [jx, jy] = impulses[i];
+            (series.momentum_x[i] - p0x - jx).hypot(series.momentum_y[i] - p0y - jy)
+                / momentum_scale
+        }),
+        "1",
+        "max |P(t) - P(0) - integral of F_ext dt| / sum m|v| over the run: the pair forces' share",
+    );
+    summary.push(
+        "mass_rel_drift",
+        max_over(&|i| ((series.mass[i] - m0) / m0).abs()),
+        "1",
+        "max |M(t) - M(0)| / M(0) over the run",
+    );
+}
