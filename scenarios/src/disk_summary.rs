@@ -8,7 +8,7 @@ use roche_diagnostics::{
 };
 use roche_io::{FigureValue, Series, Summary};
 
-use crate::grid_run::BinaryProfiles;
+use crate::grid_plots::BinaryProfiles;
 
 /// The figures of a binary disk, in the order a reader meets them.
 pub(crate) fn push_binary(summary: &mut Summary, b: &BinaryDiskFigures) {

@@ -14,8 +14,6 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use roche_diagnostics::BinaryDiskFigures;
-use roche_diagnostics::binary_disk::M_MAX;
 use roche_grid::acoustic_mode::AcousticMode;
 use roche_grid::riemann::FaceState;
 use roche_grid::riemann::exact::{rarefaction_fans_adiabatic, sample_adiabatic};
@@ -29,7 +27,7 @@ use roche_scene::{Disk, Gravity, Scene};
 use crate::Failure;
 use crate::disk_summary;
 use crate::grid_disk::{GridDiskFigures, GridDiskMeasurement, inertial_v_phi};
-use crate::grid_plots::{self, Panel, lobe_and_circle};
+use crate::grid_plots::{self, BinaryProfiles, Panel, binary_plots, lobe_and_circle};
 use crate::plots;
 use crate::ring_analysis::{self, RingAnalysis, RingProfiles};
 use crate::run_loop::{
@@ -394,135 +392,6 @@ pub(crate) fn grid_figures(
         PlotMesh::Cartesian { .. } => {}
     }
     Ok(written)
-}
-
-/// The window-averaged profiles of a binary run and the radii marked on them, as plain
-/// slices: from [`BinaryDiskFigures`] in a run, from `summary.json` in `roche plot`.
-pub(crate) struct BinaryProfiles<'a> {
-    /// Ring radii.
-    pub radius: &'a [f64],
-    /// α_R per ring.
-    pub alpha_reynolds: &'a [f64],
-    /// α_M per ring.
-    pub alpha_mass_flux: &'a [f64],
-    /// α_J per ring.
-    pub alpha_angular_momentum: &'a [f64],
-    /// α_M per ring over `diagnostics.transient_window`, and that window.
-    pub transient_alpha_mass_flux: Option<(&'a [f64], [f64; 2])>,
-    /// The averaging window `[t0, t1]`.
-    pub window: [f64; 2],
-    /// The sample times and the mass on the mesh (the time series).
-    pub history: (&'a [f64], &'a [f64]),
-    /// `A_m` per ring for m = 1, 2, … (the plot shows m ≤ 4).
-    pub mode_amplitude: Vec<&'a [f64]>,
-    /// The annulus the figures average over.
-    pub annulus: [f64; 2],
-    /// The 3:1 resonance radius.
-    pub resonance_31: f64,
-    /// The disk radius, where measured.
-    pub disk_radius: Option<f64>,
-}
-
-impl<'a> BinaryProfiles<'a> {
-    /// The profiles of a finished analysis, and the run's time series.
-    pub fn from_figures(b: &'a BinaryDiskFigures, series: &'a Series) -> Self {
-        Self {
-            radius: &b.radius,
-            alpha_reynolds: &b.alpha.alpha_reynolds,
-            alpha_mass_flux: &b.alpha.alpha_mass_flux,
-            alpha_angular_momentum: &b.alpha.alpha_angular_momentum,
-            transient_alpha_mass_flux: b
-                .transient
-                .as_ref()
-                .map(|t| (t.profiles.alpha_mass_flux.as_slice(), t.window)),
-            window: b.window,
-            history: (&series.time, &series.mass),
-            mode_amplitude: b.mode_amplitude[1..].iter().map(Vec::as_slice).collect(),
-            annulus: b.annulus,
-            resonance_31: b.radii.resonance_31,
-            disk_radius: b.radii.disk,
-        }
-    }
-}
-
-/// `alpha.png` (the three α profiles, one normalisation: each the α of a Keplerian
-/// `ν = α c²/Ω_K` that gives the same quantity) and `modes.png` (the m = 1…4 amplitudes) of a binary
-/// run, with the disk radius, the annulus and the binary's radii marked, and `history.png`
-/// (the mass on the mesh against time, with the averaging windows). Returns the files
-/// written.
-fn binary_plots(
-    dir: &Path,
-    scene: &Scene,
-    b: &BinaryProfiles<'_>,
-) -> Result<Vec<PathBuf>, roche_io::IoError> {
-    let mut marks = vec![
-        ("annulus, inner edge", b.annulus[0]),
-        ("annulus, outer edge", b.annulus[1]),
-        ("3:1 resonance", b.resonance_31),
-    ];
-    if let Some(r) = b.disk_radius {
-        marks.push(("disk radius", r));
-    }
-    let alpha_path = dir.join("alpha.png");
-    let mut alphas = vec![
-        grid_plots::Profile {
-            label: "alpha_R = (2/3) W/P (Reynolds stress)",
-            values: b.alpha_reynolds,
-        },
-        grid_plots::Profile {
-            label: "alpha_M (mass flux, steady zero-torque disk)",
-            values: b.alpha_mass_flux,
-        },
-        grid_plots::Profile {
-            label: "alpha_J = alpha_R - T(<r)/(3 pi r^2 P) (resolved transport)",
-            values: b.alpha_angular_momentum,
-        },
-    ];
-    let transient_label = b
-        .transient_alpha_mass_flux
-        .map(|(_, [t0, t1])| format!("alpha_M over the transient window t = {t0:.2}-{t1:.2}"));
-    if let (Some((values, _)), Some(label)) = (b.transient_alpha_mass_flux, &transient_label) {
-        alphas.push(grid_plots::Profile { label, values });
-    }
-    grid_plots::log_profiles(
-        &alpha_path,
-        &format!(
-            "{}: window-averaged alpha (all three Shakura-Sunyaev: nu = alpha c^2/Omega_K)",
-            scene.name
-        ),
-        "alpha",
-        b.radius,
-        &alphas,
-        &marks,
-    )?;
-    let labels: Vec<String> = (1..=M_MAX.min(4)).map(|m| format!("m = {m}")).collect();
-    let profiles: Vec<grid_plots::Profile<'_>> = labels
-        .iter()
-        .zip(&b.mode_amplitude)
-        .map(|(label, values)| grid_plots::Profile { label, values })
-        .collect();
-    let modes_path = dir.join("modes.png");
-    grid_plots::log_profiles(
-        &modes_path,
-        &format!("{}: window-averaged mode amplitudes |c_m|/c_0", scene.name),
-        "A_m",
-        b.radius,
-        &profiles,
-        &marks,
-    )?;
-    let mut windows = vec![("averaging window", b.window[0], b.window[1])];
-    if let Some((_, [t0, t1])) = b.transient_alpha_mass_flux {
-        windows.push(("transient window", t0, t1));
-    }
-    let history_path = dir.join("history.png");
-    grid_plots::mass_history(
-        &history_path,
-        &format!("{}: mass on the mesh", scene.name),
-        b.history.0,
-        b.history.1,
-        &windows,
-    )?;
-    Ok(vec![alpha_path, modes_path, history_path])
 }
 
 /// Where the floors and the first-order correction fired: for each that fired, the

@@ -34,6 +34,13 @@ use roche_scene::{Disk, Scene, Viscosity};
 use crate::Failure;
 use crate::run::run_scene;
 
+/// The seed's ring scene (the `ring-spreading` problem and the response runs).
+pub(crate) const RING_SCENE: &str = include_str!("../ring-spreading.toml");
+
+/// The quick ring: the seed's resolution over half the time (t = 0.6, τ = 0.0025: the peak
+/// falls from 1 to 0.6), 3 snapshots.
+pub(crate) const RING_QUICK: &[&str] = &["run.t_end=0.6", "run.snapshots=3"];
+
 /// The SPH thin-disk ring.
 const SPH_SCENE: &str = include_str!("../ring-thin-disk.toml");
 /// The grid thin-disk ring.
@@ -318,19 +325,11 @@ pub fn monaghan_figures(quick: bool, dir: &Path) -> Result<Summary, Failure> {
 /// against that ν.
 pub fn seed_control_figures(quick: bool, dir: &Path) -> Result<Summary, Failure> {
     let set: Vec<String> = if quick {
-        crate::validate::RING_QUICK
-            .iter()
-            .map(|s| s.to_string())
-            .collect()
+        RING_QUICK.iter().map(|s| s.to_string()).collect()
     } else {
         Vec::new()
     };
-    drift_only(
-        crate::validate::RING_SCENE,
-        "ring-spreading-no-viscosity",
-        &set,
-        dir,
-    )
+    drift_only(RING_SCENE, "ring-spreading-no-viscosity", &set, dir)
 }
 
 /// `ring-spreading-grid-no-viscosity`: the same control for the grid's twin of the seed's

@@ -12,6 +12,7 @@ use roche_scene::Scene;
 
 use crate::Failure;
 use crate::grid_validation;
+use crate::ring_validation::{RING_QUICK, RING_SCENE};
 use crate::run::run_scene;
 use crate::study::{Study, run_study};
 
@@ -74,12 +75,6 @@ enum Kind {
     /// (the flag is `--quick`).
     Runs(fn(bool, &Path) -> Result<Summary, Failure>),
 }
-
-pub(crate) const RING_SCENE: &str = include_str!("../ring-spreading.toml");
-
-/// The quick ring: the seed's resolution over half the time (t = 0.6, τ = 0.0025: the peak
-/// falls from 1 to 0.6), 3 snapshots.
-pub(crate) const RING_QUICK: &[&str] = &["run.t_end=0.6", "run.snapshots=3"];
 
 const CONSERVATION: [Target; 2] = [
     Target {

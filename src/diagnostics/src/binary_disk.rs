@@ -496,3 +496,173 @@ fn interpolate(radius: &[f64], values: &[f64], r: f64) -> Option<f64> {
     let t = (r - radius[k]) / (radius[k + 1] - radius[k]);
     Some(values[k] + t * (values[k + 1] - values[k]))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ndarray::ArrayView2;
+
+    const EPS2: f64 = 0.2;
+    const EPS3: f64 = 0.06;
+    const PITCH_DEGREES: f64 = 20.0;
+    const SOUND_SPEED: f64 = 0.05;
+
+    /// A planted disk on a log-polar mesh about the primary of a q = 0.25 binary:
+    /// `Σ = r⁻¹ [1 + ε₂ cos 2(φ − φ_c(r) − Ω_p t) + ε₃ cos 3φ]` with the logarithmic crest
+    /// `φ_c = −cot(20°) ln r` (trailing), `P = c² Σ`, and each cell on the Kepler orbit of
+    /// eccentricity `e` with periastron on +x through its centre
+    /// (`v_r = (GM/p)^½ e sin φ`, `v_φ = (GM/p)^½ (1 + e cos φ)`, `p = r (1 + e cos φ)`).
+    struct Planted {
+        mesh: PolarMesh,
+        binary: Binary,
+        eccentricity: f64,
+        pattern_speed: f64,
+    }
+
+    impl Planted {
+        fn new(eccentricity: f64, pattern_speed: f64) -> Self {
+            Self {
+                mesh: PolarMesh::logarithmic(0.05, 0.5, 48, 64),
+                binary: Binary::new(0.25).unwrap(),
+                eccentricity,
+                pattern_speed,
+            }
+        }
+
+        fn fields(&self, t: f64) -> [Vec<f64>; 4] {
+            let gm = self.binary.m1();
+            let cot = 1.0 / PITCH_DEGREES.to_radians().tan();
+            let n = self.mesh.cells();
+            let (mut s, mut vr, mut vp, mut p) =
+                (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+            for (i, &r) in self.mesh.centres().iter().enumerate() {
+                for k in 0..self.mesh.n_phi() {
+                    let phi = self.mesh.phi(k);
+                    let crest = -cot * r.ln() + self.pattern_speed * t;
+                    let c = i * self.mesh.n_phi() + k;
+                    s[c] =
+                        (1.0 + EPS2 * (2.0 * (phi - crest)).cos() + EPS3 * (3.0 * phi).cos()) / r;
+                    p[c] = SOUND_SPEED * SOUND_SPEED * s[c];
+                    let e = self.eccentricity;
+                    let h = (gm / (r * (1.0 + e * phi.cos()))).sqrt();
+                    vr[c] = h * e * phi.sin();
+                    vp[c] = h * (1.0 + e * phi.cos());
+                }
+            }
+            [s, vr, vp, p]
+        }
+
+        /// Twenty states evenly spaced over `[0, 10]`, measured over the annulus [0.1, 0.3].
+        fn measure(&self) -> BinaryDiskFigures {
+            let settings = BinaryDiskSettings {
+                binary: self.binary,
+                tidal_modes: None,
+                window: [0.0, 10.0],
+                transient_window: None,
+                annulus: Some([0.1, 0.3]),
+                edge_fraction: 0.01,
+                sound_speed_factor: 1.0,
+            };
+            let mut acc = BinaryDiskAccumulator::new(self.mesh.clone(), settings).unwrap();
+            let shape = (self.mesh.n_r(), self.mesh.n_phi());
+            let mut last = None;
+            for j in 0..20 {
+                let t = 10.0 * j as f64 / 19.0;
+                let f = self.fields(t);
+                let v = |x: &[f64]| ArrayView2::from_shape(shape, x).unwrap().to_owned();
+                let (s, vr, vp, p) = (v(&f[0]), v(&f[1]), v(&f[2]), v(&f[3]));
+                let view = PolarDiskView {
+                    mesh: &self.mesh,
+                    sigma: s.view(),
+                    v_r: vr.view(),
+                    v_phi: vp.view(),
+                    pressure: p.view(),
+                    kinematic_viscosity: None,
+                };
+                acc.sample(t, &view);
+                last = Some((s, vr, vp, p));
+            }
+            let (s, vr, vp, p) = last.unwrap();
+            acc.finish(&PolarDiskView {
+                mesh: &self.mesh,
+                sigma: s.view(),
+                v_r: vr.view(),
+                v_phi: vp.view(),
+                pressure: p.view(),
+                kinematic_viscosity: None,
+            })
+            .unwrap()
+        }
+    }
+
+    #[test]
+    fn a_planted_stationary_spiral_is_measured() {
+        let f = Planted::new(0.0, 0.0).measure();
+        let o = f.outer.as_ref().expect("the annulus holds rings");
+        // A single harmonic sampled at 64 azimuths: the DFT is exact, A_2 = ε₂/2 and
+        // A_3 = ε₃/2 in every ring to round-off (1e-12), and m = 2 carries the non-axisymmetric
+        // power but ε₃² / (ε₂² + ε₃²).
+        assert!(
+            (o.mode_amplitude[1] - EPS2 / 2.0).abs() < 1e-12,
+            "{:?}",
+            o.mode_amplitude
+        );
+        assert!((o.mode_amplitude[2] - EPS3 / 2.0).abs() < 1e-12);
+        assert_eq!(o.dominant_mode, 2);
+        let share = EPS2 * EPS2 / (EPS2 * EPS2 + EPS3 * EPS3);
+        assert!((o.m2_power_fraction - share).abs() < 1e-12);
+        let a3 = f
+            .m3_amplitude_at_resonance_31
+            .expect("r31 = 0.43 lies on the mesh");
+        assert!((a3 - EPS3 / 2.0).abs() < 1e-12);
+        // The crest lies exactly on the log spiral at the ring centres: the fit returns the
+        // planted 20° (trailing) to round-off of the unwrapping (1e-9 deg).
+        let spiral = o.spiral.expect("three rings or more");
+        assert!((spiral.pitch.pitch.to_degrees() - PITCH_DEGREES).abs() < 1e-9);
+        assert_eq!(spiral.pitch.winding, crate::Winding::Trailing);
+        // Stationary in the binary frame and steady.
+        assert!(o.m2_pattern_drift.abs() < 1e-12 && o.quasi_steady);
+        // Circular Kepler orbits through the cell centres: e = 0 to round-off.
+        assert!(o.eccentricity.eccentricity < 1e-12 && o.eccentricity_window_mean < 1e-12);
+        // v_K / c at the ring nearest the annulus's geometric mid radius.
+        let mid = (0.1f64 * 0.3).sqrt();
+        let i = (0..48)
+            .min_by(|&a, &b| {
+                (f.radius[a] - mid)
+                    .abs()
+                    .total_cmp(&(f.radius[b] - mid).abs())
+            })
+            .unwrap();
+        let mach = (f.radius[i].recip() * Binary::new(0.25).unwrap().m1()).sqrt() / SOUND_SPEED;
+        assert!((o.mach_number / mach - 1.0).abs() < 1e-12);
+        // The mass beyond r31 of Σ = 1/r: 2π (r_out − r31), to 1.5% (the ring means are the
+        // centre values, and the ring that r31 cuts counts its part by area: both errors are
+        // of the order of the slope of Σ across one of the ~3 rings beyond r31, ≤ 1%).
+        let r31 = f.radii.resonance_31;
+        let exact = 2.0 * PI * (0.5 - r31);
+        assert!((f.mass_beyond_resonance_31 / exact - 1.0).abs() < 0.015);
+    }
+
+    #[test]
+    fn a_turning_pattern_drifts_and_an_eccentric_disk_is_measured() {
+        // Control of the drift: the same spiral turning at Ω_p = 0.05 in the binary frame
+        // turns by Ω_p × 10 = 0.5 rad over the window; the least-squares rotation of a
+        // rigidly turned pattern is exact, so the drift is 0.5 rad to 1e-9.
+        let f = Planted::new(0.1, 0.05).measure();
+        let o = f.outer.as_ref().unwrap();
+        assert!(
+            (o.m2_pattern_drift - 0.5).abs() < 1e-9,
+            "{}",
+            o.m2_pattern_drift
+        );
+        // Control of e: every cell on an orbit of e = 0.1 with one periastron, so the
+        // mass-weighted eccentricity vector is (0.1, 0) to round-off, at every sample.
+        assert!((o.eccentricity.eccentricity - 0.1).abs() < 1e-12);
+        assert!(
+            o.eccentricity_history
+                .iter()
+                .all(|e| (e - 0.1).abs() < 1e-12)
+        );
+        assert!(o.eccentricity.vector[1].abs() < 1e-12);
+    }
+}
