@@ -25,7 +25,9 @@ use crate::alpha::PolarMesh;
 pub struct PolarDiskView<'a> {
     /// The mesh the fields are given on.
     pub mesh: &'a PolarMesh,
-    /// Surface density `Σ` (mass/length²); positive.
+    /// Surface density `Σ` (mass/length²); positive in every cell (`c² = P/Σ` is taken
+    /// per cell, so a binned particle state gives its empty cells a floor density and the
+    /// floor's pressure).
     pub sigma: ArrayView2<'a, f64>,
     /// Radial velocity `v_r` about the accretor (length/time).
     pub v_r: ArrayView2<'a, f64>,
