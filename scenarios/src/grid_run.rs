@@ -4,9 +4,11 @@
 //! momentum and angular momentum), `summary.json` and PNGs: a Σ map on the (x, y) plane for
 //! polar meshes, numerical-vs-exact profiles for a shock tube, the ring profiles for a
 //! viscous ring; for a binary, the Σ map in the corotating frame with the Roche lobe, and
-//! the time-averaged α and mode profiles (`alpha.png`, `modes.png`; see
-//! [`crate::binary_analysis`]); for a disk about a point mass with `diagnostics.annulus`,
-//! the α figures and the angular-momentum budget ([`crate::disk_analysis`]). The errors against an exact solution
+//! the time-averaged α and mode profiles (`alpha.png`, `modes.png`); for a disk about a
+//! point mass with `diagnostics.annulus`, the α figures and the angular-momentum budget.
+//! Both are measured by `roche-diagnostics` from the grid's cells
+//! ([`crate::grid_disk`]) and named for the summary by [`crate::disk_summary`]. The errors
+//! against an exact solution
 //! go into the summary: a shock tube's, and an acoustic mode's ([`crate::acoustic_analysis`]).
 
 use std::path::{Path, PathBuf};
@@ -23,13 +25,14 @@ use roche_potential::Binary;
 use roche_scene::{Disk, Gravity, Scene};
 
 use crate::Failure;
-use crate::binary_analysis::{BinaryAnalysis, BinaryFigures, M_MAX, lobe_and_circle};
-use crate::disk_analysis::DiskAnalysis;
-use crate::grid_plots::{self, Panel};
+use crate::disk_summary;
+use crate::grid_disk::{GridDiskFigures, GridDiskMeasurement, inertial_v_phi};
+use crate::grid_plots::{self, BinaryProfiles, Panel, binary_plots, lobe_and_circle};
 use crate::plots;
 use crate::ring_analysis::{self, RingAnalysis, RingProfiles};
-use crate::run::{RunOutcome, prepare_dir};
-use crate::run_loop::{SeriesFile, file_attributes, run_figures, run_loop};
+use crate::run_loop::{
+    RunOutcome, SeriesFile, file_attributes, prepare_dir, run_figures, run_loop,
+};
 
 /// Runs a validated grid scene into `dir`.
 pub fn run_grid_scene(
@@ -51,8 +54,7 @@ pub fn run_grid_scene(
     let mut ring_profiles = Vec::new();
     let mut ring_angular_momenta = Vec::new();
     let mut times = Vec::new();
-    let mut analysis = BinaryAnalysis::new(scene, sim.mesh());
-    let mut disk = DiskAnalysis::new(scene, sim.mesh());
+    let mut measurement = GridDiskMeasurement::new(scene, sim.mesh());
     let started = Instant::now();
     let wall = run_loop(
         &mut sim,
@@ -66,11 +68,8 @@ pub fn run_grid_scene(
         &mut series,
         &mut |sim, series| {
             record(sim, series);
-            if let Some(a) = analysis.as_mut().filter(|a| a.wants(sim.time())) {
-                a.sample(sim.time(), &sim.fields());
-            }
-            if let Some(d) = disk.as_mut().filter(|d| d.wants(sim.time())) {
-                d.sample(sim.time(), &sim.fields());
+            if let Some(m) = measurement.as_mut().filter(|m| m.wants(sim.time())) {
+                m.sample(scene, sim.mesh(), sim.time(), &sim.fields());
             }
         },
         &mut |sim, k| {
@@ -79,12 +78,7 @@ pub fn run_grid_scene(
             ring_profiles.push(azimuthal_average(mesh.n2, &fields.density));
             if mesh.geometry == Geometry::Polar {
                 let radii = &mesh.centre1[mesh.interior1()];
-                let inertial: Vec<f64> = fields
-                    .velocity2
-                    .iter()
-                    .enumerate()
-                    .map(|(k, v)| v + mesh.rotation * radii[k / mesh.n2])
-                    .collect();
+                let inertial = inertial_v_phi(mesh, &fields.velocity2);
                 ring_angular_momenta.push(ring_angular_momentum(radii, &fields.density, &inertial));
             }
             times.push(sim.time());
@@ -236,12 +230,20 @@ pub fn run_grid_scene(
     if let Some(ring) = &ring {
         ring.push_figures(&mut summary);
     }
-    let binary = analysis
-        .as_ref()
-        .and_then(|a| a.finish(&last, &mut summary));
-    if let Some(d) = &disk {
-        d.finish(&mut summary);
-    }
+    let binary = match measurement
+        .as_mut()
+        .and_then(|m| m.finish(scene, mesh, &last))
+    {
+        Some(GridDiskFigures::Binary(b)) => {
+            disk_summary::push_binary(&mut summary, &b);
+            Some(*b)
+        }
+        Some(GridDiskFigures::PointMass(d)) => {
+            disk_summary::push_point_mass(&mut summary, &d);
+            None
+        }
+        None => None,
+    };
     roche_io::write_summary(&dir.join("summary.json"), &summary).map_err(io)?;
 
     if scene.output.plots {
@@ -277,6 +279,7 @@ pub fn run_grid_scene(
     Ok(RunOutcome {
         dir: dir.to_path_buf(),
         summary,
+        binary,
     })
 }
 
@@ -389,136 +392,6 @@ pub(crate) fn grid_figures(
         PlotMesh::Cartesian { .. } => {}
     }
     Ok(written)
-}
-
-/// The window-averaged profiles of a binary run and the radii marked on them, as plain
-/// slices: from [`BinaryFigures`] in a run, from `summary.json` in `roche plot`.
-pub(crate) struct BinaryProfiles<'a> {
-    /// Ring radii.
-    pub radius: &'a [f64],
-    /// α_R per ring.
-    pub alpha_reynolds: &'a [f64],
-    /// α_M per ring.
-    pub alpha_mass_flux: &'a [f64],
-    /// α_J per ring.
-    pub alpha_angular_momentum: &'a [f64],
-    /// α_M per ring over `diagnostics.transient_window`, and that window.
-    pub transient_alpha_mass_flux: Option<(&'a [f64], [f64; 2])>,
-    /// The averaging window `[t0, t1]`.
-    pub window: [f64; 2],
-    /// The sample times and the mass on the mesh (the time series).
-    pub history: (&'a [f64], &'a [f64]),
-    /// `A_m` per ring for m = 1, 2, … (the plot shows m ≤ 4).
-    pub mode_amplitude: Vec<&'a [f64]>,
-    /// The annulus the figures average over.
-    pub annulus: [f64; 2],
-    /// The 3:1 resonance radius.
-    pub resonance_31: f64,
-    /// The disk radius, where measured.
-    pub disk_radius: Option<f64>,
-}
-
-impl<'a> BinaryProfiles<'a> {
-    /// The profiles of a finished analysis, and the run's time series.
-    pub fn from_figures(b: &'a BinaryFigures, series: &'a Series) -> Self {
-        Self {
-            radius: &b.radius,
-            alpha_reynolds: &b.alpha.alpha_reynolds,
-            alpha_mass_flux: &b.alpha.alpha_mass_flux,
-            alpha_angular_momentum: &b.alpha.alpha_angular_momentum,
-            transient_alpha_mass_flux: b
-                .transient_alpha
-                .as_ref()
-                .zip(b.transient_window)
-                .map(|(t, w)| (t.alpha_mass_flux.as_slice(), w)),
-            window: b.window,
-            history: (&series.time, &series.mass),
-            mode_amplitude: b.mode_amplitude.iter().map(Vec::as_slice).collect(),
-            annulus: b.annulus,
-            resonance_31: b.radii.resonance_31,
-            disk_radius: b.radii.disk,
-        }
-    }
-}
-
-/// `alpha.png` (the three α profiles, one normalisation: each the α of a Keplerian
-/// `ν = α c²/Ω_K` that gives the same quantity) and `modes.png` (the m = 1…4 amplitudes) of a binary
-/// run, with the disk radius, the annulus and the binary's radii marked, and `history.png`
-/// (the mass on the mesh against time, with the averaging windows). Returns the files
-/// written.
-fn binary_plots(
-    dir: &Path,
-    scene: &Scene,
-    b: &BinaryProfiles<'_>,
-) -> Result<Vec<PathBuf>, roche_io::IoError> {
-    let mut marks = vec![
-        ("annulus, inner edge", b.annulus[0]),
-        ("annulus, outer edge", b.annulus[1]),
-        ("3:1 resonance", b.resonance_31),
-    ];
-    if let Some(r) = b.disk_radius {
-        marks.push(("disk radius", r));
-    }
-    let alpha_path = dir.join("alpha.png");
-    let mut alphas = vec![
-        grid_plots::Profile {
-            label: "alpha_R = (2/3) W/P (Reynolds stress)",
-            values: b.alpha_reynolds,
-        },
-        grid_plots::Profile {
-            label: "alpha_M (mass flux, steady zero-torque disk)",
-            values: b.alpha_mass_flux,
-        },
-        grid_plots::Profile {
-            label: "alpha_J = alpha_R - T(<r)/(3 pi r^2 P) (resolved transport)",
-            values: b.alpha_angular_momentum,
-        },
-    ];
-    let transient_label = b
-        .transient_alpha_mass_flux
-        .map(|(_, [t0, t1])| format!("alpha_M over the transient window t = {t0:.2}-{t1:.2}"));
-    if let (Some((values, _)), Some(label)) = (b.transient_alpha_mass_flux, &transient_label) {
-        alphas.push(grid_plots::Profile { label, values });
-    }
-    grid_plots::log_profiles(
-        &alpha_path,
-        &format!(
-            "{}: window-averaged alpha (all three Shakura-Sunyaev: nu = alpha c^2/Omega_K)",
-            scene.name
-        ),
-        "alpha",
-        b.radius,
-        &alphas,
-        &marks,
-    )?;
-    let labels: Vec<String> = (1..=M_MAX.min(4)).map(|m| format!("m = {m}")).collect();
-    let profiles: Vec<grid_plots::Profile<'_>> = labels
-        .iter()
-        .zip(&b.mode_amplitude)
-        .map(|(label, values)| grid_plots::Profile { label, values })
-        .collect();
-    let modes_path = dir.join("modes.png");
-    grid_plots::log_profiles(
-        &modes_path,
-        &format!("{}: window-averaged mode amplitudes |c_m|/c_0", scene.name),
-        "A_m",
-        b.radius,
-        &profiles,
-        &marks,
-    )?;
-    let mut windows = vec![("averaging window", b.window[0], b.window[1])];
-    if let Some((_, [t0, t1])) = b.transient_alpha_mass_flux {
-        windows.push(("transient window", t0, t1));
-    }
-    let history_path = dir.join("history.png");
-    grid_plots::mass_history(
-        &history_path,
-        &format!("{}: mass on the mesh", scene.name),
-        b.history.0,
-        b.history.1,
-        &windows,
-    )?;
-    Ok(vec![alpha_path, modes_path, history_path])
 }
 
 /// Where the floors and the first-order correction fired: for each that fired, the
@@ -717,14 +590,8 @@ fn write_snapshot(
             },
         },
     };
-    // The file's v_φ is inertial (its schema says so): add the mesh's frame velocity.
-    let n2 = mesh.n2;
-    let velocity2 = fields
-        .velocity2
-        .iter()
-        .enumerate()
-        .map(|(k, v)| v + mesh.frame_velocity(mesh.g1 + k / n2.max(1)))
-        .collect();
+    // The file's v_φ is inertial (its schema says so).
+    let velocity2 = inertial_v_phi(mesh, &fields.velocity2);
     let snap = GridSnapshot {
         time: sim.time(),
         coordinates,
