@@ -19,6 +19,10 @@
 //! - `laplace.rs`: Laplace coefficients `b_s^{(j)}(α)`.
 //! - `tidal.rs`: the secondary's tidal potential about the primary as a sum of azimuthal
 //!   Fourier components, [`TidalField`] keeping only chosen `m`.
+//! - `tidal_table.rs`: [`TidalTable`], a filtered tide tabulated in radius for fast,
+//!   allocation-free evaluation at particle positions (exactly conservative).
+//! - `precession.rs`: [`Binary::dynamical_precession_rate`], the pressure-free apsidal
+//!   precession of Hirose & Osaki (1990) from the Laplace coefficients.
 //!
 //! This crate is the foundation floor: it depends on nothing of ours, and both solvers and
 //! the diagnostics read their gravity from here.
@@ -29,12 +33,15 @@ pub mod laplace;
 mod lobe;
 mod orbit;
 mod point_mass;
+mod precession;
 mod radii;
 mod stream;
 mod tidal;
+mod tidal_table;
 
 pub use binary::Binary;
 pub use orbit::{KeplerElements, eccentricity_vector};
 pub use point_mass::PointMass;
 pub use radii::eggleton_roche_lobe;
 pub use tidal::{TidalField, TidalModes, tidal_mode_amplitudes};
+pub use tidal_table::TidalTable;

@@ -112,6 +112,11 @@ impl TidalField {
         &self.keep
     }
 
+    /// `μ₂ = G M₂ = q/(1+q)` of the secondary (code units).
+    pub fn mu2(&self) -> f64 {
+        self.mu2
+    }
+
     /// The kept amplitudes at radius `r` (distance from the primary, units of `a`): evaluate
     /// once per radius (a grid ring) and reuse for every azimuth.
     pub fn modes(&self, r: f64) -> TidalModes {
