@@ -420,20 +420,26 @@ impl Simulation {
             });
         }
         if let Some(stream) = &scene.stream {
+            let (Some(density), Some(width_degrees)) = (stream.density, stream.width_degrees)
+            else {
+                return Err(SetupError {
+                    message: "a grid [stream] needs stream.density and stream.width_degrees".into(),
+                });
+            };
             let r_out = mesh.face1[mesh.g1 + mesh.n1];
             let pressure = match &thermo {
-                Thermo::Isothermal { face, .. } => stream.density * face[mesh.g1 + mesh.n1].powi(2),
+                Thermo::Isothermal { face, .. } => density * face[mesh.g1 + mesh.n1].powi(2),
                 Thermo::Adiabatic { gamma } => {
                     let c = stream.sound_speed.or(scene.eos.sound_speed).unwrap_or(0.0);
-                    stream.density * c * c / gamma
+                    density * c * c / gamma
                 }
             };
             debug_assert!(r_out > 0.0);
             boundaries.inflow = Some(Inflow {
                 azimuth: 0.0,
-                half_width: 0.5 * stream.width_degrees.to_radians(),
+                half_width: 0.5 * width_degrees.to_radians(),
                 state: Primitive {
-                    density: stream.density,
+                    density,
                     velocity1: -stream.speed,
                     velocity2: 0.0,
                     pressure,

@@ -11,13 +11,12 @@
 //! antisymmetric. The pressure term is isothermal, `P/Σ² = c²/Σ`, and is compiled out when
 //! the scene switches pressure off; so is everything viscous when the viscosity is `none`.
 
-use rayon::prelude::*;
-use roche_potential::PointMass;
-
 use crate::density::PAR_MIN_LEN;
+use crate::external::ExternalField;
 use crate::kernel::Kernel;
 use crate::neighbours::CellList;
 use crate::viscosity::ArtificialViscosity;
+use rayon::prelude::*;
 
 /// Read-only particle fields the force pass needs (cell order).
 pub(crate) struct ForceInputs<'a> {
@@ -40,11 +39,10 @@ pub(crate) struct ForceOutputs<'a> {
 }
 
 /// Constants of one force evaluation.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct ForceParams<V> {
+pub(crate) struct ForceParams<'a, V, G> {
     pub viscosity: V,
     pub sound_speed: f64,
-    pub gravity: Option<PointMass>,
+    pub gravity: &'a G,
     pub courant: f64,
     pub force_factor: f64,
 }
@@ -60,19 +58,21 @@ pub(crate) struct ForceSummary {
 
 /// Accelerations, heating rates and the time-step limit for every particle.
 ///
-/// Generic over the kernel `K`, the viscosity form `V`, whether pressure is on and whether
+/// Generic over the kernel `K`, the viscosity form `V`, the external field `G`, whether
+/// pressure is on and whether
 /// every particle has the same smoothing length, so each scene runs a loop with no physics
 /// branches it does not need.
 pub(crate) fn accelerations<
     K: Kernel,
     V: ArtificialViscosity,
+    G: ExternalField,
     const PRESSURE: bool,
     const UNIFORM_H: bool,
 >(
     inp: &ForceInputs<'_>,
     out: ForceOutputs<'_>,
     cells: &CellList,
-    params: ForceParams<V>,
+    params: ForceParams<'_, V, G>,
 ) -> ForceSummary {
     let c = params.sound_speed;
     let c2 = c * c;
@@ -140,8 +140,8 @@ pub(crate) fn accelerations<
                     ay -= f * dy;
                 }
             }
-            if let Some(g) = params.gravity {
-                let [gx, gy] = g.acceleration(xa, ya);
+            if G::PRESENT {
+                let [gx, gy] = params.gravity.acceleration(xa, ya);
                 ax += gx;
                 ay += gy;
             }

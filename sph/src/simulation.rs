@@ -1,17 +1,152 @@
 //! The SPH simulation: state, kick-drift-kick leapfrog and the time step.
 
+use std::sync::Arc;
+
 use rayon::prelude::*;
-use roche_potential::PointMass;
+use roche_potential::{Binary, PointMass, TidalField, TidalTable};
 use roche_scene::{Gravity, Scene, Smoothing, Viscosity};
 
+use crate::budget::{BudgetSums, MassBudget};
 use crate::density::surface_density;
 use crate::error::{NumericalFailure, SetupError};
+use crate::external::{
+    BinaryFrame, ExternalField, FilteredTide, NoField, Tide, WholeTide, corotating_drift,
+};
 use crate::forces::{ForceInputs, ForceOutputs, ForceParams, accelerations};
 use crate::kernel::{CubicSpline, Kernel};
 use crate::neighbours::{CellList, permute};
 use crate::particles::Particles;
 use crate::setup::initial_particles;
+use crate::sinks::{Fate, RocheLobe, Sinks};
+use crate::stream::L1Stream;
 use crate::viscosity::{ArtificialViscosity, LinearNoSwitch, Monaghan, NoViscosity};
+
+/// Node spacing of the tabulated filtered tide (units of `a`): the Hermite force error is
+/// `~δ³ Φ⁗ ≲ 1e-8` inside the primary's lobe ([`TidalTable`]).
+const TIDE_TABLE_SPACING: f64 = 1e-3;
+
+/// The external gravity of a run and the frame it fixes (see [`crate::external`]).
+#[derive(Debug, Clone, PartialEq)]
+pub enum ExternalGravity {
+    /// No external field (force-free tests).
+    None,
+    /// A fixed point mass at the origin; inertial frame.
+    PointMass(PointMass),
+    /// A circular binary; the frame corotates about the primary and the particles carry the
+    /// canonical momentum `p = v + ẑ × x`.
+    Binary(BinaryFrame),
+}
+
+impl ExternalGravity {
+    /// The corotating frame of `binary` with the tide of `tidal_modes` (`None`: whole).
+    pub fn binary(binary: Binary, tidal_modes: Option<&[usize]>) -> Self {
+        let tide = match tidal_modes {
+            None => Tide::Whole,
+            Some(keep) => {
+                let field = TidalField::new(&binary, keep.iter().copied());
+                // The table covers the lobe (b₁ < 0.95 for q ≥ 10⁻³); particles beyond it are
+                // removed as lost before their forces are needed.
+                let r_max = (binary.l1() + 0.02).min(0.99);
+                Tide::Filtered(Arc::new(TidalTable::new(&field, r_max, TIDE_TABLE_SPACING)))
+            }
+        };
+        Self::Binary(BinaryFrame { binary, tide })
+    }
+
+    /// Whether the frame corotates (velocities are then canonical momenta).
+    pub fn corotating(&self) -> bool {
+        matches!(self, Self::Binary(_))
+    }
+}
+
+/// Calls `$body` with `$g` bound to the field type of `$gravity` (chosen once, outside the
+/// particle loops).
+macro_rules! with_field {
+    ($gravity:expr, $g:ident => $body:expr) => {
+        match $gravity {
+            ExternalGravity::None => {
+                let $g = &NoField;
+                $body
+            }
+            ExternalGravity::PointMass(pm) => {
+                let $g = pm;
+                $body
+            }
+            ExternalGravity::Binary(frame) => match &frame.tide {
+                Tide::Whole => {
+                    let $g = &WholeTide(&frame.binary);
+                    $body
+                }
+                Tide::Filtered(table) => {
+                    let $g = &FilteredTide(&frame.binary, table);
+                    $body
+                }
+            },
+        }
+    };
+}
+
+/// Where particles enter and leave: the L1 stream and the sinks.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct OpenBoundaries {
+    /// The stream, if any.
+    pub stream: Option<L1Stream>,
+    /// The sinks.
+    pub sinks: Sinks,
+}
+
+impl OpenBoundaries {
+    /// The stream and sinks a scene asks for (none for a point-mass scene without
+    /// `sph.accretion_radius` / `sph.outer_radius`).
+    pub fn from_scene(scene: &Scene) -> Result<Self, SetupError> {
+        let sph = scene.sph.as_ref().ok_or_else(|| SetupError {
+            message: "the scene has no [sph] section".into(),
+        })?;
+        let binary = match scene.gravity {
+            Gravity::Binary { q, .. } => {
+                Some(Binary::new(q).map_err(|message| SetupError { message })?)
+            }
+            _ => None,
+        };
+        let sinks = Sinks {
+            accretion_radius: sph.accretion_radius,
+            outer_radius: sph.outer_radius,
+            roche_lobe: binary.as_ref().map(RocheLobe::new),
+        };
+        let stream = match (&scene.stream, binary) {
+            (Some(st), Some(b)) => {
+                let mdot = st.mdot.ok_or_else(|| SetupError {
+                    message: "an SPH [stream] needs stream.mdot".into(),
+                })?;
+                let particle_mass = match (st.particle_mass, st.particles) {
+                    (Some(m), _) => m,
+                    (None, Some(n)) => mdot * scene.run.t_end / n as f64,
+                    (None, None) => {
+                        return Err(SetupError {
+                            message: "an SPH [stream] needs stream.particle_mass or                                       stream.particles"
+                                .into(),
+                        });
+                    }
+                };
+                let c = scene.eos.sound_speed.unwrap_or(0.0);
+                let spread = st
+                    .spread
+                    .unwrap_or_else(|| L1Stream::isothermal_width(&b, c));
+                Some(L1Stream::new(
+                    &b,
+                    mdot,
+                    particle_mass,
+                    st.speed,
+                    spread,
+                    st.injection_offset(),
+                    sph.h,
+                ))
+            }
+            _ => None,
+        };
+        Ok(Self { stream, sinks })
+    }
+}
 
 /// Which artificial-viscosity form acts between particles.
 #[derive(Debug, Clone, Copy)]
@@ -38,10 +173,10 @@ pub enum SmoothingLength {
 }
 
 /// The physics and numerical parameters of a run.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct Physics {
-    /// External gravity; `None` only for force-free tests.
-    pub gravity: Option<PointMass>,
+    /// External gravity, which also fixes the frame.
+    pub gravity: ExternalGravity,
     /// Isothermal sound speed `c`.
     pub sound_speed: f64,
     /// Whether the pressure force is computed.
@@ -62,11 +197,16 @@ impl Physics {
         let sph = scene.sph.as_ref().ok_or_else(|| SetupError {
             message: "the scene has no [sph] section".into(),
         })?;
-        let gravity = match scene.gravity {
-            Gravity::PointMass { gm } => PointMass::new(gm),
-            Gravity::Binary { .. } | Gravity::None {} => {
+        let gravity = match &scene.gravity {
+            Gravity::PointMass { gm } => ExternalGravity::PointMass(PointMass::new(*gm)),
+            Gravity::Binary { q, tidal_modes } => ExternalGravity::binary(
+                Binary::new(*q).map_err(|message| SetupError { message })?,
+                tidal_modes.as_deref(),
+            ),
+            Gravity::None {} => {
                 return Err(SetupError {
-                    message: "the SPH solver needs gravity.kind = \"point-mass\"".into(),
+                    message: "the SPH solver needs gravity.kind = \"point-mass\" or \"binary\""
+                        .into(),
                 });
             }
         };
@@ -96,7 +236,7 @@ impl Physics {
             },
         };
         Ok(Self {
-            gravity: Some(gravity),
+            gravity,
             sound_speed,
             pressure: scene.eos.pressure,
             viscosity,
@@ -121,7 +261,18 @@ pub struct StepReport {
 /// Integration is kick-drift-kick leapfrog with one global time step,
 /// `dt = min_a min(C h_a / v_sig,a, f (h_a / |a_a|)^{1/2})`; the viscous force is evaluated at
 /// the predicted velocity `v^{n+1/2} + dt/2 a^n`. The drift and both kicks preserve total
-/// angular momentum exactly for central pair forces, so only round-off changes it.
+/// angular momentum exactly for central pair forces, so only round-off changes it. In a
+/// binary the frame corotates about the primary, the velocities are canonical momenta and the
+/// drift is the exact rotating free flow ([`crate::external`]).
+///
+/// # Open boundaries
+/// After the drift, particles the [`Sinks`] claim are removed (their mass counted as accreted
+/// or lost) and the stream's new particles are appended; then density and forces are
+/// evaluated for all, and the closing half-kick skips the newborns (they were born at the end
+/// of the step, at rest in their own KDK cycle). Storage is struct-of-arrays `Vec`s that grow
+/// by amortised doubling and are compacted in place (stable order, so results do not depend
+/// on the thread count); particle ids are the creation rank among the particles present,
+/// `0..N`, renumbered in order when particles leave.
 pub struct Simulation {
     particles: Particles,
     ax: Vec<f64>,
@@ -132,7 +283,13 @@ pub struct Simulation {
     cells: CellList,
     scratch: Vec<f64>,
     scratch_id: Vec<u32>,
+    /// Per-particle fate (removal pass) and id renumbering scratch.
+    fates: Vec<Fate>,
     physics: Physics,
+    boundaries: OpenBoundaries,
+    budget: BudgetSums,
+    /// Particles with `id ≥ newborn_from` were injected in the current step.
+    newborn_from: u32,
     time: f64,
     steps: u64,
     dt_next: f64,
@@ -148,25 +305,49 @@ pub struct Simulation {
 }
 
 impl Simulation {
-    /// Builds the initial state a scene describes.
+    /// Builds the initial state a scene describes (an `empty` disk starts with no particles
+    /// and fills from the stream).
     pub fn new(scene: &Scene) -> Result<Self, SetupError> {
         let physics = Physics::from_scene(scene)?;
+        let boundaries = OpenBoundaries::from_scene(scene)?;
         let sph = scene.sph.as_ref().ok_or_else(|| SetupError {
             message: "the scene has no [sph] section".into(),
         })?;
-        let gravity = physics.gravity.unwrap_or(PointMass::new(1.0));
-        let particles = initial_particles(scene, gravity, sph.particles, sph.rings, sph.h)?;
-        Self::from_particles(particles, physics)
+        let particles = match scene.disk {
+            roche_scene::Disk::Empty {} => Particles::default(),
+            _ => {
+                let gm = match &physics.gravity {
+                    ExternalGravity::PointMass(g) => *g,
+                    ExternalGravity::Binary(frame) => PointMass::new(frame.binary.m1()),
+                    ExternalGravity::None => PointMass::new(1.0),
+                };
+                // Keplerian circular orbits about the primary; in the corotating frame the
+                // canonical momentum is that inertial velocity itself.
+                initial_particles(scene, gm, sph.particles, sph.rings, sph.h)?
+            }
+        };
+        Self::with_boundaries(particles, physics, boundaries)
     }
 
-    /// Starts from given particles (their `density` is recomputed).
+    /// Starts from given particles (their `density` is recomputed), with no stream or sinks.
     pub fn from_particles(particles: Particles, physics: Physics) -> Result<Self, SetupError> {
-        if particles.is_empty() {
+        Self::with_boundaries(particles, physics, OpenBoundaries::default())
+    }
+
+    /// Starts from given particles with a stream and sinks. Without a stream the particle
+    /// set must not be empty.
+    pub fn with_boundaries(
+        particles: Particles,
+        physics: Physics,
+        boundaries: OpenBoundaries,
+    ) -> Result<Self, SetupError> {
+        if particles.is_empty() && boundaries.stream.is_none() {
             return Err(SetupError {
                 message: "no particles to simulate".into(),
             });
         }
         let n = particles.len();
+        let initial_mass = particles.mass.iter().sum();
         let mut sim = Self {
             vx_pred: vec![0.0; n],
             vy_pred: vec![0.0; n],
@@ -177,7 +358,14 @@ impl Simulation {
             cells: CellList::default(),
             scratch: Vec::with_capacity(n),
             scratch_id: Vec::with_capacity(n),
+            fates: Vec::new(),
             physics,
+            boundaries,
+            budget: BudgetSums {
+                initial: initial_mass,
+                ..BudgetSums::default()
+            },
+            newborn_from: n as u32,
             time: 0.0,
             steps: 0,
             dt_next: f64::INFINITY,
@@ -188,12 +376,19 @@ impl Simulation {
             external_force: [0.0; 2],
             external_impulse: [0.0; 2],
         };
-        let h0 = sim.particles.h[0];
-        sim.uniform_h =
-            physics.smoothing == SmoothingLength::Fixed && sim.particles.h.iter().all(|&h| h == h0);
+        let h0 = sim
+            .particles
+            .h
+            .first()
+            .copied()
+            .or(sim.boundaries.stream.map(|s| s.h))
+            .unwrap_or(0.0);
+        sim.uniform_h = sim.physics.smoothing == SmoothingLength::Fixed
+            && sim.particles.h.iter().all(|&h| h == h0)
+            && sim.boundaries.stream.is_none_or(|s| s.h == h0);
         sim.sort_into_cells();
         sim.update_density();
-        if let SmoothingLength::Variable { .. } = physics.smoothing {
+        if let SmoothingLength::Variable { .. } = sim.physics.smoothing {
             // Converge h and Σ together before the first step (fixed-point iteration).
             for _ in 0..8 {
                 sim.update_smoothing_lengths();
@@ -204,7 +399,8 @@ impl Simulation {
         // At t = 0 the velocities are known exactly: no prediction (and now in cell order).
         sim.vx_pred.copy_from_slice(&sim.particles.vx);
         sim.vy_pred.copy_from_slice(&sim.particles.vy);
-        sim.evaluate_forces();
+        let gravity = sim.physics.gravity.clone();
+        with_field!(&gravity, g => sim.evaluate_forces(g));
         if !sim.dt_next.is_finite() || sim.dt_next <= 0.0 {
             return Err(SetupError {
                 message: format!(
@@ -216,7 +412,6 @@ impl Simulation {
         sim.dt_initial = sim.dt_next;
         Ok(sim)
     }
-
     /// Current simulation time.
     pub fn time(&self) -> f64 {
         self.time
@@ -257,7 +452,39 @@ impl Simulation {
     /// Mean number of neighbours per particle (within the kernel support, self excluded)
     /// at the last force evaluation.
     pub fn mean_neighbours(&self) -> f64 {
+        if self.particles.is_empty() {
+            return 0.0;
+        }
         self.neighbours as f64 / self.particles.len() as f64
+    }
+
+    /// The stream and sinks.
+    pub fn boundaries(&self) -> &OpenBoundaries {
+        &self.boundaries
+    }
+
+    /// Mass (and particles) that entered and left so far. With the mass on the mesh,
+    /// `on the mesh + accreted + lost = initial + injected` to round-off.
+    pub fn mass_budget(&self) -> MassBudget {
+        self.budget.budget()
+    }
+
+    /// Particles the storage holds without reallocating (the smallest capacity of the
+    /// per-particle arrays): grows by amortised doubling as the stream fills the lobe.
+    pub fn capacity(&self) -> usize {
+        let p = &self.particles;
+        [
+            p.x.capacity(),
+            p.vx.capacity(),
+            p.mass.capacity(),
+            p.id.capacity(),
+            self.ax.capacity(),
+            self.vx_pred.capacity(),
+            self.heating.capacity(),
+        ]
+        .into_iter()
+        .min()
+        .unwrap_or(0)
     }
 
     /// Total viscous dissipation rate `Σ_a m_a du_a/dt` (energy per time) at the last force
@@ -307,17 +534,48 @@ impl Simulation {
 
     /// One kick-drift-kick step of length `dt`.
     pub fn step(&mut self, dt: f64) -> Result<(), NumericalFailure> {
+        let gravity = self.physics.gravity.clone();
+        with_field!(&gravity, g => self.step_in(dt, g))
+    }
+
+    fn step_in<G: ExternalField>(&mut self, dt: f64, g: &G) -> Result<(), NumericalFailure> {
         let half = 0.5 * dt;
         {
             let p = &mut self.particles;
             kick(&mut p.vx, &mut p.vy, &self.ax, &self.ay, half);
-            p.x.par_iter_mut()
-                .zip(p.y.par_iter_mut())
-                .zip(p.vx.par_iter().zip(p.vy.par_iter()))
-                .for_each(|((x, y), (vx, vy))| {
-                    *x += dt * vx;
-                    *y += dt * vy;
-                });
+            if G::COROTATING {
+                // The drift rotates the axes by −Ω dt; the stored a^n turns with them (it
+                // enters the velocity prediction below).
+                let rot = (dt.cos(), dt.sin());
+                p.x.par_iter_mut()
+                    .zip(p.y.par_iter_mut())
+                    .zip(p.vx.par_iter_mut().zip(p.vy.par_iter_mut()))
+                    .zip(self.ax.par_iter_mut().zip(self.ay.par_iter_mut()))
+                    .for_each(|(((x, y), (vx, vy)), (ax, ay))| {
+                        corotating_drift(rot, dt, x, y, vx, vy);
+                        let (c, s) = rot;
+                        (*ax, *ay) = (c * *ax + s * *ay, -s * *ax + c * *ay);
+                    });
+            } else {
+                p.x.par_iter_mut()
+                    .zip(p.y.par_iter_mut())
+                    .zip(p.vx.par_iter().zip(p.vy.par_iter()))
+                    .for_each(|((x, y), (vx, vy))| {
+                        *x += dt * vx;
+                        *y += dt * vy;
+                    });
+            }
+        }
+        if self.boundaries.sinks.any() {
+            self.remove_sunk();
+        }
+        self.newborn_from = self.particles.len() as u32;
+        if let Some(stream) = self.boundaries.stream {
+            self.inject(&stream, self.time + dt);
+        }
+        let n = self.particles.len();
+        for v in [&mut self.vx_pred, &mut self.vy_pred, &mut self.heating] {
+            v.resize(n, 0.0);
         }
         self.sort_into_cells();
         self.update_density();
@@ -333,10 +591,24 @@ impl Simulation {
                 });
         }
         let force_before = self.external_force;
-        self.evaluate_forces();
+        self.evaluate_forces(g);
         {
             let p = &mut self.particles;
-            kick(&mut p.vx, &mut p.vy, &self.ax, &self.ay, half);
+            if (self.newborn_from as usize) < n {
+                let first = self.newborn_from;
+                p.vx.par_iter_mut()
+                    .zip(p.vy.par_iter_mut())
+                    .zip(self.ax.par_iter().zip(self.ay.par_iter()))
+                    .zip(p.id.par_iter())
+                    .for_each(|(((vx, vy), (ax, ay)), &id)| {
+                        if id < first {
+                            *vx += half * ax;
+                            *vy += half * ay;
+                        }
+                    });
+            } else {
+                kick(&mut p.vx, &mut p.vy, &self.ax, &self.ay, half);
+            }
         }
         for ((j, f0), f1) in self
             .external_impulse
@@ -353,6 +625,93 @@ impl Simulation {
         self.time += dt;
         self.steps += 1;
         self.check_health(t_start)
+    }
+
+    /// Removes the particles the sinks claim, in place and in order, counting them in the
+    /// budget, and renumbers the ids of the rest to `0..N` in their previous order.
+    fn remove_sunk(&mut self) {
+        let sinks = self.boundaries.sinks;
+        let p = &mut self.particles;
+        let n = p.len();
+        self.fates.clear();
+        self.fates.resize(n, Fate::Stays);
+        self.fates
+            .par_iter_mut()
+            .zip(p.x.par_iter().zip(p.y.par_iter()))
+            .for_each(|(f, (&x, &y))| *f = sinks.fate(x, y));
+        if self.fates.iter().all(|&f| f == Fate::Stays) {
+            return;
+        }
+        // Budget in working order (deterministic); mark removed ids in `scratch_id`.
+        let marks = &mut self.scratch_id;
+        marks.clear();
+        marks.resize(n, 0);
+        for (i, &fate) in self.fates.iter().enumerate() {
+            let m = p.mass[i];
+            match fate {
+                Fate::Stays => continue,
+                Fate::Accreted => {
+                    self.budget.accreted.add(m);
+                    self.budget
+                        .accreted_angular_momentum
+                        .add(m * (p.x[i] * p.vy[i] - p.y[i] * p.vx[i]));
+                    self.budget.accreted_particles += 1;
+                }
+                Fate::Lost => {
+                    self.budget.lost.add(m);
+                    self.budget.lost_particles += 1;
+                }
+            }
+            marks[p.id[i] as usize] = 1;
+        }
+        let fates = &self.fates;
+        for v in [
+            &mut p.x,
+            &mut p.y,
+            &mut p.vx,
+            &mut p.vy,
+            &mut p.mass,
+            &mut p.h,
+            &mut p.density,
+            &mut self.ax,
+            &mut self.ay,
+        ] {
+            let mut k = 0;
+            v.retain(|_| {
+                k += 1;
+                fates[k - 1] == Fate::Stays
+            });
+        }
+        let mut k = 0;
+        p.id.retain(|_| {
+            k += 1;
+            fates[k - 1] == Fate::Stays
+        });
+        // New id = old id minus the removed ids below it.
+        let mut removed = 0u32;
+        for (old, mark) in marks.iter_mut().enumerate() {
+            let gone = *mark;
+            *mark = old as u32 - removed;
+            removed += gone;
+        }
+        for id in &mut p.id {
+            *id = marks[*id as usize];
+        }
+    }
+
+    /// Appends the stream's particles due by `t_new` (zero acceleration: the force pass of
+    /// this step gives them theirs).
+    fn inject(&mut self, stream: &L1Stream, t_new: f64) {
+        let due = stream.due(t_new);
+        let p = &mut self.particles;
+        while self.budget.injected_particles < due {
+            let [x, y, px, py] = stream.particle(self.budget.injected_particles);
+            p.push(x, y, px, py, stream.particle_mass, stream.h);
+            self.ax.push(0.0);
+            self.ay.push(0.0);
+            self.budget.injected.add(stream.particle_mass);
+            self.budget.injected_particles += 1;
+        }
     }
 
     fn check_health(&self, t_start: f64) -> Result<(), NumericalFailure> {
@@ -424,13 +783,22 @@ impl Simulation {
         }
     }
 
-    fn evaluate_forces(&mut self) {
+    fn evaluate_forces<G: ExternalField>(&mut self, g: &G) {
         let summary = match self.physics.viscosity {
-            ViscosityForm::Linear(v) => self.forces_with(v),
-            ViscosityForm::Monaghan(v) => self.forces_with(v),
-            ViscosityForm::None => self.forces_with(NoViscosity),
+            ViscosityForm::Linear(v) => self.forces_with(v, g),
+            ViscosityForm::Monaghan(v) => self.forces_with(v, g),
+            ViscosityForm::None => self.forces_with(NoViscosity, g),
         };
         self.dt_next = summary.dt;
+        if let Some(stream) = self.boundaries.stream {
+            // The next particle is born at the injection point: its force limit bounds the
+            // step (and sets it while the lobe is still empty).
+            let [x, y, ..] = stream.particle(self.budget.injected_particles);
+            let [gx, gy] = g.acceleration(x, y);
+            self.dt_next = self
+                .dt_next
+                .min(self.physics.force_factor * (stream.h / gx.hypot(gy)).sqrt());
+        }
         self.neighbours = summary.neighbours;
         // Fixed-order sum over particle ids: independent of threads and of the cell order.
         let mut by_id = std::mem::take(&mut self.scratch);
@@ -441,19 +809,22 @@ impl Simulation {
         }
         self.dissipation_rate = by_id.iter().sum();
         self.scratch = by_id;
-        self.external_force = match self.physics.gravity {
-            Some(g) => {
-                let p = &self.particles;
-                (0..p.len()).fold([0.0; 2], |[fx, fy], i| {
-                    let [gx, gy] = g.acceleration(p.x[i], p.y[i]);
-                    [fx + p.mass[i] * gx, fy + p.mass[i] * gy]
-                })
-            }
-            None => [0.0; 2],
+        self.external_force = if G::PRESENT {
+            let p = &self.particles;
+            (0..p.len()).fold([0.0; 2], |[fx, fy], i| {
+                let [gx, gy] = g.acceleration(p.x[i], p.y[i]);
+                [fx + p.mass[i] * gx, fy + p.mass[i] * gy]
+            })
+        } else {
+            [0.0; 2]
         };
     }
 
-    fn forces_with<V: ArtificialViscosity>(&mut self, viscosity: V) -> crate::forces::ForceSummary {
+    fn forces_with<V: ArtificialViscosity, G: ExternalField>(
+        &mut self,
+        viscosity: V,
+        gravity: &G,
+    ) -> crate::forces::ForceSummary {
         let p = &self.particles;
         let inp = ForceInputs {
             x: &p.x,
@@ -472,22 +843,22 @@ impl Simulation {
         let params = ForceParams {
             viscosity,
             sound_speed: self.physics.sound_speed,
-            gravity: self.physics.gravity,
+            gravity,
             courant: self.physics.courant,
             force_factor: self.physics.force_factor,
         };
         match (self.physics.pressure, self.uniform_h) {
             (true, true) => {
-                accelerations::<CubicSpline, V, true, true>(&inp, out, &self.cells, params)
+                accelerations::<CubicSpline, V, G, true, true>(&inp, out, &self.cells, params)
             }
             (true, false) => {
-                accelerations::<CubicSpline, V, true, false>(&inp, out, &self.cells, params)
+                accelerations::<CubicSpline, V, G, true, false>(&inp, out, &self.cells, params)
             }
             (false, true) => {
-                accelerations::<CubicSpline, V, false, true>(&inp, out, &self.cells, params)
+                accelerations::<CubicSpline, V, G, false, true>(&inp, out, &self.cells, params)
             }
             (false, false) => {
-                accelerations::<CubicSpline, V, false, false>(&inp, out, &self.cells, params)
+                accelerations::<CubicSpline, V, G, false, false>(&inp, out, &self.cells, params)
             }
         }
     }

@@ -7,7 +7,7 @@
 
 use roche_potential::PointMass;
 use roche_sph::viscosity::{LinearNoSwitch, Monaghan};
-use roche_sph::{Particles, Physics, Simulation, SmoothingLength, ViscosityForm};
+use roche_sph::{ExternalGravity, Particles, Physics, Simulation, SmoothingLength, ViscosityForm};
 
 /// A deterministic pseudo-random generator (SplitMix64), so the test needs no dependency.
 struct Rng(u64);
@@ -52,7 +52,7 @@ fn physics(
     smoothing: SmoothingLength,
 ) -> Physics {
     Physics {
-        gravity,
+        gravity: gravity.map_or(ExternalGravity::None, ExternalGravity::PointMass),
         sound_speed: 0.05,
         pressure: true,
         viscosity,

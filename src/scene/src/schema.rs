@@ -53,8 +53,8 @@ pub enum Gravity {
         gm: f64,
     },
     /// A circular binary with mass ratio `q = M₂ / M₁`, in units G(M₁+M₂) = 1, a = 1,
-    /// Ω_orb = 1 (grid solver). The mesh is centred on the primary and corotates with the
-    /// binary; the secondary sits at distance 1 on the `φ = 0` axis.
+    /// Ω_orb = 1. The mesh (grid) or the particles' frame (SPH) is centred on the primary and
+    /// corotates with the binary; the secondary sits at distance 1 on the `φ = 0` axis.
     Binary {
         /// Mass ratio `M₂ / M₁` (in [10⁻³, 20]).
         q: f64,
@@ -68,23 +68,59 @@ pub enum Gravity {
     None {},
 }
 
-/// Mass transfer through L1 (`[stream]`). On the grid it is an inflow sector of the outer
-/// boundary facing the secondary (`|φ| < width/2`), whose ghost cells hold the stream's state
-/// with `v_φ = 0` in the corotating frame (the practice of Ju, Stone & Zhu 2016, ApJ 823, 81);
-/// the rest of the outer edge lets gas leave and none enter.
+/// Mass transfer through L1 (`[stream]`).
+///
+/// On the grid it is an inflow sector of the outer boundary facing the secondary
+/// (`|φ| < width/2`), whose ghost cells hold the stream's state with `v_φ = 0` in the
+/// corotating frame (the practice of Ju, Stone & Zhu 2016, ApJ 823, 81); the rest of the outer
+/// edge lets gas leave and none enter. Keys `density` and `width_degrees`.
+///
+/// In SPH, particles are injected just inside L1 at the mass rate `mdot`, moving at `speed`
+/// along the Lubow & Shu (1975, ApJ 198, 383) stream direction, spread across the nozzle with
+/// the Gaussian width `spread` (`roche_sph::L1Stream`). Keys `mdot`, `particle_mass` or
+/// `particles`, `spread`, `offset`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Stream {
-    /// Surface density of the inflowing gas (> 0).
-    pub density: f64,
-    /// Inward radial speed of the inflowing gas (> 0), units of `a Ω_orb`.
+    /// Surface density of the inflowing gas (> 0; grid).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub density: Option<f64>,
+    /// Inflow speed (> 0), units of `a Ω_orb`: inward radial on the grid; along the stream
+    /// direction, corotating frame, in SPH.
     pub speed: f64,
-    /// Full angular width of the inflow sector, degrees (in (0, 90]).
-    pub width_degrees: f64,
+    /// Full angular width of the inflow sector, degrees (in (0, 90]; grid).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub width_degrees: Option<f64>,
     /// Sound speed of the inflowing gas (`P = Σ c² / γ`) for an adiabatic gas (default
-    /// `eos.sound_speed`); an isothermal gas has the sound speed of the edge.
+    /// `eos.sound_speed`); an isothermal gas has the sound speed of the edge (grid).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sound_speed: Option<f64>,
+    /// Mass transfer rate `Ṁ` (> 0), mass per time (SPH).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mdot: Option<f64>,
+    /// Mass of each injected particle (> 0; SPH). Give this or `particles`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub particle_mass: Option<f64>,
+    /// Particles to inject over `run.t_end` (in [1, 10⁸]; SPH): sets the particle mass
+    /// `mdot · t_end / particles`. Give this or `particle_mass`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub particles: Option<usize>,
+    /// Gaussian width (standard deviation) of the injection heights across the L1 nozzle,
+    /// units of `a` (in [0, 0.1]; SPH). Default: isothermal gas at rest in the nozzle's
+    /// potential, `c / (A − 1)^{1/2}` (`eos.sound_speed = c`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spread: Option<f64>,
+    /// Distance of the injection point inside L1 along the line of centres, units of `a`
+    /// (in (0, 0.1]; SPH; default 0.01).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub offset: Option<f64>,
+}
+
+impl Stream {
+    /// The SPH injection offset inside L1: `offset`, default 0.01 a.
+    pub fn injection_offset(&self) -> f64 {
+        self.offset.unwrap_or(0.01)
+    }
 }
 
 /// The initial disk (`[disk]`).
@@ -378,6 +414,15 @@ pub struct SphConfig {
     /// Factor of the force time step `dt = f (h / |a|)^{1/2}` (default 0.25).
     #[serde(default = "force_factor_default")]
     pub force_factor: f64,
+    /// Particles closer than this to the primary (the origin) are removed and counted as
+    /// accreted (> 0, length; default none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub accretion_radius: Option<f64>,
+    /// Particles farther than this from the origin are removed and counted as lost (length,
+    /// > accretion_radius; default none). In a binary, particles that leave the primary's
+    /// Roche lobe are always removed as lost.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub outer_radius: Option<f64>,
 }
 
 /// Run length (`[run]`).

@@ -206,18 +206,52 @@ impl Scene {
             "[stream]",
             "a binary (gravity.kind = \"binary\"): the stream enters through L1",
         );
-        c.positive("stream.density", stream.density);
         c.positive("stream.speed", stream.speed);
-        c.within(
-            "stream.width_degrees",
-            stream.width_degrees,
-            0.0,
-            false,
-            90.0,
-            "in (0, 90]",
-        );
         if let Some(cs) = stream.sound_speed {
             c.positive("stream.sound_speed", cs);
+        }
+        if self.sph.is_some() {
+            self.check_sph_stream(stream, c);
+            return;
+        }
+        // The grid's inflow sector.
+        match stream.density {
+            Some(d) => c.positive("stream.density", d),
+            None => c.require(
+                false,
+                "stream.density",
+                "(absent)",
+                "a number > 0: the surface density of the grid's inflow sector",
+            ),
+        }
+        match stream.width_degrees {
+            Some(w) => c.within("stream.width_degrees", w, 0.0, false, 90.0, "in (0, 90]"),
+            None => c.require(
+                false,
+                "stream.width_degrees",
+                "(absent)",
+                "a number in (0, 90]: the full width of the grid's inflow sector",
+            ),
+        }
+        for (key, given) in [
+            ("stream.mdot", stream.mdot.map(|v| v.to_string())),
+            (
+                "stream.particle_mass",
+                stream.particle_mass.map(|v| v.to_string()),
+            ),
+            ("stream.particles", stream.particles.map(|v| v.to_string())),
+            ("stream.spread", stream.spread.map(|v| v.to_string())),
+            ("stream.offset", stream.offset.map(|v| v.to_string())),
+        ] {
+            if let Some(value) = given {
+                c.require(
+                    false,
+                    key,
+                    &value,
+                    "absent for a grid run (an SPH stream key; the grid's inflow is set by \
+                     stream.density, stream.speed and stream.width_degrees)",
+                );
+            }
         }
         c.require(
             self.eos.kind != EosKind::Adiabatic
@@ -226,6 +260,56 @@ impl Scene {
             "(absent)",
             "a sound speed > 0 for an adiabatic stream (here or eos.sound_speed)",
         );
+    }
+
+    /// The SPH stream: `mdot`, one of `particle_mass` / `particles`, `spread`, `offset`.
+    fn check_sph_stream(&self, stream: &crate::schema::Stream, c: &mut Checker) {
+        match stream.mdot {
+            Some(m) => c.positive("stream.mdot", m),
+            None => c.require(
+                false,
+                "stream.mdot",
+                "(absent)",
+                "a number > 0: the mass transfer rate of the SPH stream (mass per time)",
+            ),
+        }
+        match (stream.particle_mass, stream.particles) {
+            (Some(m), None) => c.positive("stream.particle_mass", m),
+            (None, Some(n)) => c.within_usize("stream.particles", n, 1, 100_000_000),
+            (Some(m), Some(_)) => c.require(
+                false,
+                "stream.particle_mass",
+                &m.to_string(),
+                "either stream.particle_mass or stream.particles, not both",
+            ),
+            (None, None) => c.require(
+                false,
+                "stream.particle_mass",
+                "(absent)",
+                "a number > 0, or stream.particles (particles over run.t_end) to set it from stream.mdot",
+            ),
+        }
+        if let Some(w) = stream.spread {
+            c.within("stream.spread", w, 0.0, true, 0.1, "in [0, 0.1]");
+        }
+        if let Some(d) = stream.offset {
+            c.within("stream.offset", d, 0.0, false, 0.1, "in (0, 0.1]");
+        }
+        for (key, given) in [
+            ("stream.density", stream.density),
+            ("stream.width_degrees", stream.width_degrees),
+            ("stream.sound_speed", stream.sound_speed),
+        ] {
+            if let Some(v) = given {
+                c.require(
+                    false,
+                    key,
+                    &v.to_string(),
+                    "absent for an SPH run (a grid stream key; SPH particles are injected at \
+                     stream.mdot with the gas's eos.sound_speed)",
+                );
+            }
+        }
     }
 
     fn check_disk(&self, c: &mut Checker) {
@@ -303,10 +387,10 @@ impl Scene {
                 );
             }
             Disk::Empty {} => c.require(
-                self.stream.is_some() && self.grid.is_some(),
+                self.stream.is_some(),
                 "disk.profile",
                 "\"empty\"",
-                "a profile with gas, unless a [stream] feeds a grid run (an empty disk needs mass injection)",
+                "a profile with gas, unless a [stream] feeds the run (an empty disk needs mass injection)",
             ),
             Disk::Snapshot { ref file } => {
                 c.require(
@@ -510,11 +594,26 @@ impl Scene {
             "in (0, 1]",
         );
         c.require(
-            matches!(self.gravity, Gravity::PointMass { .. }),
+            matches!(
+                self.gravity,
+                Gravity::PointMass { .. } | Gravity::Binary { .. }
+            ),
             "gravity.kind",
             "\"none\"",
-            "\"point-mass\" for the SPH solver (binary scenes run on the grid in this version)",
+            "\"point-mass\" or \"binary\" for the SPH solver",
         );
+        if let Some(ra) = sph.accretion_radius {
+            c.within("sph.accretion_radius", ra, 0.0, false, 0.5, "in (0, 0.5]");
+        }
+        if let Some(ro) = sph.outer_radius {
+            let ra = sph.accretion_radius.unwrap_or(0.0);
+            c.require(
+                ro.is_finite() && ro > ra,
+                "sph.outer_radius",
+                &ro.to_string(),
+                &format!("a number > sph.accretion_radius = {ra}"),
+            );
+        }
         if matches!(self.disk, Disk::Hydrostatic { .. }) {
             c.require(
                 false,
@@ -1085,18 +1184,39 @@ snapshots = 1
     }
 
     #[test]
-    fn reserved_features_are_refused_clearly() {
-        let e = Scene::parse(
-            RING,
-            "t.toml",
-            &["gravity.kind=binary".into(), "gravity.q=0.2".into()],
-        )
-        .unwrap_err()
-        .to_string();
+    fn sph_binary_and_its_stream_keys_are_checked() {
+        // SPH runs in a binary; its [stream] needs mdot and a particle mass, and refuses the
+        // grid's keys (and the grid refuses the SPH keys), naming key, value and range.
+        let binary = ["gravity.kind=\"binary\"".into(), "gravity.q=0.2".into()];
+        assert!(Scene::parse(RING, "t.toml", &binary).is_ok());
+        let text =
+            format!("{RING}\n[stream]\nspeed = 0.02\nmdot = 1e-4\nspread = 0.5\ndensity = 1.0\n");
+        let e = Scene::parse(&text, "t.toml", &binary)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("t.toml: `stream.spread` = 0.5"), "{e}");
+        assert!(e.contains("a number in [0, 0.1]"), "{e}");
         assert!(
-            e.contains("`gravity.kind`") && e.contains("binary scenes run on the grid"),
+            e.contains("`stream.particle_mass`") && e.contains("stream.particles"),
             "{e}"
         );
+        assert!(
+            e.contains("`stream.density` = 1") && e.contains("absent for an SPH run"),
+            "{e}"
+        );
+        let text = format!("{RING}\n[stream]\nspeed = 0.02\nmdot = 1e-4\nparticles = 1000\n");
+        let mut set = binary.to_vec();
+        set.push("sph.accretion_radius=0.0".into());
+        let e = Scene::parse(&text, "t.toml", &set).unwrap_err().to_string();
+        assert!(
+            e.contains("`sph.accretion_radius` = 0") && e.contains("in (0, 0.5]"),
+            "{e}"
+        );
+        assert!(Scene::parse(&text, "t.toml", &binary).is_ok());
+    }
+
+    #[test]
+    fn reserved_features_are_refused_clearly() {
         let text = RING.replace(
             "sound_speed = 0.2",
             "sound_speed = 0.2\nkind = \"adiabatic\"\ngamma = 1.4",
