@@ -470,39 +470,65 @@ impl Simulation {
     }
 
     /// Particles the storage holds without reallocating (the smallest capacity of the
-    /// per-particle arrays): grows by amortised doubling as the stream fills the lobe.
+    /// per-particle arrays and their scratch buffers): all grow together, by doubling, when
+    /// the stream needs room ([`Simulation::reserve`]), so a run that fills a lobe from
+    /// nothing reallocates `O(log N)` times.
     pub fn capacity(&self) -> usize {
         let p = &self.particles;
         [
             p.x.capacity(),
+            p.y.capacity(),
             p.vx.capacity(),
+            p.vy.capacity(),
             p.mass.capacity(),
+            p.h.capacity(),
+            p.density.capacity(),
             p.id.capacity(),
             self.ax.capacity(),
-            self.vx_pred.capacity(),
+            self.ay.capacity(),
             self.heating.capacity(),
+            self.vx_pred.capacity(),
+            self.vy_pred.capacity(),
+            self.scratch.capacity(),
+            self.scratch_id.capacity(),
+            self.fates.capacity(),
         ]
         .into_iter()
         .min()
         .unwrap_or(0)
     }
 
-    /// Total viscous dissipation rate `Σ_a m_a du_a/dt` (energy per time) at the last force
-    /// evaluation; summed in particle-id order so it does not depend on the working order.
-    pub fn dissipation_rate(&self) -> f64 {
-        self.dissipation_rate
-    }
-
-    /// `∫ F_ext dt`: the momentum the external field has given the particles, integrated the
-    /// way the kicks apply it (`dt/2 (F^n + F^{n+1})` per step). The pair forces conserve
-    /// momentum, so `P(t) - P(0) - external_impulse()` is round-off.
-    pub fn external_impulse(&self) -> [f64; 2] {
-        self.external_impulse
-    }
-
-    /// The time-step limit for the next step.
-    pub fn dt_next(&self) -> f64 {
-        self.dt_next
+    /// Makes room for `n` particles in every per-particle array and scratch buffer at once:
+    /// to `max(n, 2 × capacity, 256)` when the capacity is short. (The cell sort swaps arrays
+    /// with the scratch buffer, so they must all have the same room.)
+    fn reserve(&mut self, n: usize) {
+        let have = self.capacity();
+        if have >= n {
+            return;
+        }
+        let target = n.max(2 * have).max(256);
+        let p = &mut self.particles;
+        for v in [
+            &mut p.x,
+            &mut p.y,
+            &mut p.vx,
+            &mut p.vy,
+            &mut p.mass,
+            &mut p.h,
+            &mut p.density,
+            &mut self.ax,
+            &mut self.ay,
+            &mut self.heating,
+            &mut self.vx_pred,
+            &mut self.vy_pred,
+            &mut self.scratch,
+        ] {
+            v.reserve_exact(target - v.len());
+        }
+        for v in [&mut p.id, &mut self.scratch_id] {
+            v.reserve_exact(target - v.len());
+        }
+        self.fates.reserve_exact(target - self.fates.len());
     }
 
     /// Advances by one step, shortened if needed so as not to pass `t_stop`; the steps before
@@ -703,6 +729,11 @@ impl Simulation {
     /// this step gives them theirs).
     fn inject(&mut self, stream: &L1Stream, t_new: f64) {
         let due = stream.due(t_new);
+        let coming = due.saturating_sub(self.budget.injected_particles) as usize;
+        if coming == 0 {
+            return;
+        }
+        self.reserve(self.particles.len() + coming);
         let p = &mut self.particles;
         while self.budget.injected_particles < due {
             let [x, y, px, py] = stream.particle(self.budget.injected_particles);
