@@ -26,6 +26,8 @@
 //!   profiles with its uncertainty, reported as `ν_eff / ν_input`.
 //! - [`conserved`]: total mass, linear momentum and angular momentum, summed
 //!   reproducibly to round-off (the conservation check of the ring test).
+//! - [`eccentricity_vector`]: the mass-weighted eccentricity vector of particles in inertial
+//!   axes (for corotating codes too) and the apsidal precession rate fitted to its phase.
 //! - [`azimuthal_modes`]: azimuthal Fourier amplitudes and phases of Σ(r, φ) (realfft),
 //!   global mode strengths, the spiral pitch angle from the radial derivative of the mode
 //!   phase, its WKB reference, and disk eccentricity from the m = 1 mode and from the
@@ -48,6 +50,7 @@ pub mod alpha;
 pub mod azimuthal_modes;
 pub mod bessel;
 pub mod conserved;
+pub mod eccentricity_vector;
 pub mod gauss_hermite;
 pub mod guiding_centre;
 pub mod line_fit;
@@ -71,6 +74,7 @@ pub use azimuthal_modes::{
 };
 pub use bessel::bessel_i_scaled;
 pub use conserved::{angular_momentum, linear_momentum, total_mass};
+pub use eccentricity_vector::{ApsidalPrecession, apsidal_precession, inertial_disc_eccentricity};
 pub use gauss_hermite::GaussHermite;
 pub use guiding_centre::{guiding_centre_radii, guiding_centre_radius};
 pub use line_fit::{LineFit, line_fit};
