@@ -46,7 +46,9 @@
 //!   `density` (SPH surface density) over it; scalar `time`.
 //! - `series.nc` ([`Series`]): dimension `time` with coordinate variable `time`;
 //!   variables `mass`, `momentum_x`, `momentum_y`, `angular_momentum`,
-//!   `dissipation_rate` over it.
+//!   `dissipation_rate` over it; a run with a stream or sinks adds `mass_injected`,
+//!   `mass_accreted`, `mass_lost`, `angular_momentum_accreted` and `particles`
+//!   ([`BudgetSeries`]).
 //! - `summary.json` ([`Summary`]): an object keyed by figure name, in insertion order,
 //!   `{"nu_ratio": {"value": 1.02, "units": "1", "description": "…"}, …}`; non-finite
 //!   numbers are `null`.
@@ -89,7 +91,7 @@ pub use describe::describe;
 pub use error::IoError;
 pub use format::{Format, read_dataset, write_dataset};
 pub use schema::{
-    CODE_UNITS, CONVENTIONS, GridCoordinates, GridSnapshot, ParticleSnapshot, Series,
+    BudgetSeries, CODE_UNITS, CONVENTIONS, GridCoordinates, GridSnapshot, ParticleSnapshot, Series,
     snapshot_file_name, source,
 };
 pub use summary::{Figure, FigureValue, Summary, read_summary, write_summary};

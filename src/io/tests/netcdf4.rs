@@ -188,6 +188,7 @@ fn run_files_round_trip_as_netcdf4() {
         momentum_y: vec![0.0, -1e-17],
         angular_momentum: vec![1.0, 1.0],
         dissipation_rate: vec![1e-3, 2e-3],
+        budget: None,
     };
     let series_path = dir.path().join("series.nc");
     series

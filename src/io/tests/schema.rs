@@ -6,8 +6,8 @@ use std::fs;
 
 use common::{entries, meta};
 use roche_io::{
-    AttrValue, FigureValue, Format, ParticleSnapshot, Series, Summary, describe, read_dataset,
-    read_summary, snapshot_file_name, write_summary,
+    AttrValue, BudgetSeries, FigureValue, Format, ParticleSnapshot, Series, Summary, describe,
+    read_dataset, read_summary, snapshot_file_name, write_summary,
 };
 
 fn snapshot() -> ParticleSnapshot {
@@ -37,6 +37,7 @@ fn series() -> Series {
             .map(|t| 1e-4 * (1.0 + 0.1 * (3.0 * t).sin()))
             .collect(),
         time: t,
+        budget: None,
     }
 }
 
@@ -108,11 +109,36 @@ fn series_round_trips_and_can_be_empty() {
     assert_eq!(time.text_attribute("axis"), Some("T"));
     assert_eq!(ds.text_attribute("title"), Some("roche time series"));
 
+    assert!(
+        ds.var("mass_injected").is_none(),
+        "a closed run has no budget columns"
+    );
+
     let empty = Series::default();
     empty
         .write(&path, &[], Format::Classic64)
         .expect("write empty");
     assert_eq!(Series::read(&path).expect("read empty"), empty);
+
+    // A run with a stream and sinks writes and reads back its budget columns.
+    let mut open = series();
+    let n = open.time.len();
+    open.budget = Some(BudgetSeries {
+        injected: (0..n).map(|i| 1e-3 * i as f64).collect(),
+        accreted: (0..n).map(|i| 1e-4 * i as f64).collect(),
+        lost: vec![0.0; n],
+        accreted_angular_momentum: (0..n).map(|i| 3e-5 * i as f64).collect(),
+        particles: (0..n).map(|i| (10 * i) as f64).collect(),
+    });
+    open.write(&path, &[], Format::Classic64)
+        .expect("write budget");
+    assert_eq!(Series::read(&path).expect("read budget"), open);
+    let ds = read_dataset(&path).expect("dataset");
+    assert_eq!(
+        ds.var("mass_accreted")
+            .and_then(|v| v.text_attribute("code_units")),
+        Some("M")
+    );
 }
 
 #[test]

@@ -7,7 +7,7 @@ mod series;
 mod snapshot;
 
 pub use grid_snapshot::{GridCoordinates, GridSnapshot};
-pub use series::Series;
+pub use series::{BudgetSeries, Series};
 pub use snapshot::{ParticleSnapshot, snapshot_file_name};
 
 use crate::{AttrValue, Dataset, IoError, Variable};

@@ -52,6 +52,69 @@ const FIELDS: [Field; 5] = [
     },
 ];
 
+/// The columns of a run with open boundaries (an SPH stream and sinks): with `mass`,
+/// `mass + mass_accreted + mass_lost = mass_initial + mass_injected` at every sample.
+const BUDGET_FIELDS: [Field; 5] = [
+    Field {
+        name: "mass_injected",
+        long_name: "mass injected through L1 so far",
+        code_units: "M",
+        standard_name: None,
+    },
+    Field {
+        name: "mass_accreted",
+        long_name: "mass removed inside the accretion radius so far",
+        code_units: "M",
+        standard_name: None,
+    },
+    Field {
+        name: "mass_lost",
+        long_name: "mass removed outside the primary's Roche lobe or the outer radius so far",
+        code_units: "M",
+        standard_name: None,
+    },
+    Field {
+        name: "angular_momentum_accreted",
+        long_name: "angular momentum about the primary of the accreted mass so far",
+        code_units: "M L2 T-1",
+        standard_name: None,
+    },
+    Field {
+        name: "particles",
+        long_name: "number of particles present",
+        code_units: "1",
+        standard_name: None,
+    },
+];
+
+/// The mass budget of a run with sources and sinks, one value per sample of the series
+/// (code units); the initial mass is `mass[0]`.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct BudgetSeries {
+    /// Mass injected so far (code units: M).
+    pub injected: Vec<f64>,
+    /// Mass accreted so far (code units: M).
+    pub accreted: Vec<f64>,
+    /// Mass lost so far (code units: M).
+    pub lost: Vec<f64>,
+    /// Angular momentum of the accreted mass so far (code units: M L² T⁻¹).
+    pub accreted_angular_momentum: Vec<f64>,
+    /// Particles present.
+    pub particles: Vec<f64>,
+}
+
+impl BudgetSeries {
+    fn fields(&self) -> [&[f64]; 5] {
+        [
+            &self.injected,
+            &self.accreted,
+            &self.lost,
+            &self.accreted_angular_momentum,
+            &self.particles,
+        ]
+    }
+}
+
 /// Whole-disk quantities sampled in time, in code units (see the crate docs); every
 /// field has one value per entry of `time`.
 ///
@@ -72,6 +135,10 @@ pub struct Series {
     pub angular_momentum: Vec<f64>,
     /// Viscous dissipation rate (code units: M L² T⁻³).
     pub dissipation_rate: Vec<f64>,
+    /// The mass budget of a run with a stream or sinks (variables `mass_injected`,
+    /// `mass_accreted`, `mass_lost`, `angular_momentum_accreted`, `particles`); `None` for
+    /// a closed run, whose file has no such variables.
+    pub budget: Option<BudgetSeries>,
 }
 
 impl Series {
@@ -101,6 +168,11 @@ impl Series {
         for (field, data) in FIELDS.iter().zip(self.fields()) {
             field.describe(ds.add_var(field.name, &[TIME], data.to_vec()));
         }
+        if let Some(budget) = &self.budget {
+            for (field, data) in BUDGET_FIELDS.iter().zip(budget.fields()) {
+                field.describe(ds.add_var(field.name, &[TIME], data.to_vec()));
+            }
+        }
         global_attrs(&mut ds, TITLE, meta);
         ds
     }
@@ -117,6 +189,16 @@ impl Series {
             momentum_y: field("momentum_y")?,
             angular_momentum: field("angular_momentum")?,
             dissipation_rate: field("dissipation_rate")?,
+            budget: match ds.var("mass_injected") {
+                None => None,
+                Some(_) => Some(BudgetSeries {
+                    injected: field("mass_injected")?,
+                    accreted: field("mass_accreted")?,
+                    lost: field("mass_lost")?,
+                    accreted_angular_momentum: field("angular_momentum_accreted")?,
+                    particles: field("particles")?,
+                }),
+            },
         })
     }
 
