@@ -5,7 +5,9 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use roche_diagnostics::conserved::{angular_momentum, linear_momentum, total_mass};
-use roche_io::{AttrValue, Format, ParticleSnapshot, Series, Summary, snapshot_file_name};
+use roche_io::{
+    AttrValue, BudgetSeries, Format, ParticleSnapshot, Series, Summary, snapshot_file_name,
+};
 use roche_scene::{Disk, NetcdfFormat, Scene};
 use roche_sph::Simulation;
 
@@ -95,7 +97,11 @@ pub fn run_scene(
 
     let meta = file_attributes(scene, "sph");
     let n_snap = scene.run.snapshots;
-    let mut series = Series::default();
+    let open = sim.boundaries().stream.is_some() || sim.boundaries().sinks.any();
+    let mut series = Series {
+        budget: open.then(BudgetSeries::default),
+        ..Series::default()
+    };
     let mut impulses: Vec<[f64; 2]> = Vec::new();
     let mut ring_snaps = Vec::with_capacity(n_snap + 1);
     let p0 = sim.particles();
@@ -139,7 +145,11 @@ pub fn run_scene(
         "1",
         "mean neighbours within the kernel support at the end (self excluded)",
     );
-    conservation_figures(&series, &impulses, momentum_scale, &mut summary);
+    if open || sim.physics().gravity.corotating() {
+        budget_figures(&sim, &series, &mut summary);
+    } else {
+        conservation_figures(&series, &impulses, momentum_scale, &mut summary);
+    }
 
     let smoothing = scene.sph.as_ref().map_or(0.0, |s| s.h);
     let ring = ring_analysis::analyse(
@@ -234,6 +244,73 @@ fn record(sim: &Simulation, series: &mut Series, impulses: &mut Vec<[f64; 2]>) {
         .angular_momentum
         .push(angular_momentum(&p.mass, &p.x, &p.y, &p.vx, &p.vy));
     series.dissipation_rate.push(sim.dissipation_rate());
+    if let Some(budget) = &mut series.budget {
+        let b = sim.mass_budget();
+        budget.injected.push(b.injected);
+        budget.accreted.push(b.accreted);
+        budget.lost.push(b.lost);
+        budget
+            .accreted_angular_momentum
+            .push(b.accreted_angular_momentum);
+        budget.particles.push(p.len() as f64);
+    }
+}
+
+/// The figures of a run in the binary frame or with a stream and sinks, where mass, momentum
+/// and angular momentum are not conserved: the mass budget closed over every sample, the
+/// budget's terms at the end, and the storage the particle count grew into.
+fn budget_figures(sim: &Simulation, series: &Series, summary: &mut Summary) {
+    let b = sim.mass_budget();
+    let total = b.initial + b.injected;
+    let residual = series.budget.as_ref().map_or(0.0, |budget| {
+        (0..series.time.len())
+            .map(|i| {
+                (series.mass[i] + budget.accreted[i] + budget.lost[i]
+                    - b.initial
+                    - budget.injected[i])
+                    .abs()
+            })
+            .fold(0.0, f64::max)
+    });
+    summary.push(
+        "mass_budget_residual",
+        residual / total,
+        "1",
+        "max |M + M_accreted + M_lost - M_initial - M_injected| / (M_initial + M_injected) over the samples",
+    );
+    for (name, value, what) in [
+        ("mass_initial", b.initial, "mass of the initial particles"),
+        ("mass_injected", b.injected, "mass injected through L1"),
+        (
+            "mass_accreted",
+            b.accreted,
+            "mass removed inside the accretion radius",
+        ),
+        (
+            "mass_lost",
+            b.lost,
+            "mass removed outside the Roche lobe or the outer radius",
+        ),
+        (
+            "angular_momentum_accreted",
+            b.accreted_angular_momentum,
+            "angular momentum about the primary of the accreted mass",
+        ),
+    ] {
+        summary.push(name, value, "M", what);
+    }
+    summary.push(
+        "particles_injected",
+        b.injected_particles as i64,
+        "1",
+        "particles injected",
+    );
+    summary.push(
+        "particle_capacity",
+        sim.capacity() as i64,
+        "1",
+        "particles the storage holds without reallocating (grows by doubling)",
+    );
 }
 
 fn write_snapshot(

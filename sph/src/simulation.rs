@@ -531,6 +531,26 @@ impl Simulation {
         self.fates.reserve_exact(target - self.fates.len());
     }
 
+    /// Total viscous dissipation rate `Σ_a m_a du_a/dt` (energy per time) at the last force
+    /// evaluation; summed in particle-id order so it does not depend on the working order.
+    pub fn dissipation_rate(&self) -> f64 {
+        self.dissipation_rate
+    }
+
+    /// `∫ F_ext dt`: the momentum the external field has given the particles, integrated the
+    /// way the kicks apply it (`dt/2 (F^n + F^{n+1})` per step). The pair forces conserve
+    /// momentum, so `P(t) - P(0) - external_impulse()` is round-off in an inertial frame
+    /// without sinks or stream (the corotating drift turns the momenta, and particles that
+    /// come and go carry momentum).
+    pub fn external_impulse(&self) -> [f64; 2] {
+        self.external_impulse
+    }
+
+    /// The time-step limit for the next step.
+    pub fn dt_next(&self) -> f64 {
+        self.dt_next
+    }
+
     /// Advances by one step, shortened if needed so as not to pass `t_stop`; the steps before
     /// `t_stop` are evened out so that the last one is not a sliver.
     pub fn step_towards(&mut self, t_stop: f64) -> Result<StepReport, NumericalFailure> {
