@@ -22,6 +22,7 @@ mod ring_validation;
 mod run;
 mod run_loop;
 mod snapshot_start;
+mod sph_binary_validation;
 mod study;
 mod sweep;
 mod sweep_plots;

@@ -17,7 +17,7 @@ use crate::study::{Study, run_study};
 
 /// How a figure is compared with its target.
 #[derive(Debug, Clone, Copy)]
-enum Bound {
+pub(crate) enum Bound {
     /// Inside `[lo, hi]`.
     Within(f64, f64),
     /// At most the value.
@@ -30,7 +30,7 @@ enum Bound {
 
 /// Which element of a per-snapshot figure is tested.
 #[derive(Debug, Clone, Copy)]
-enum Pick {
+pub(crate) enum Pick {
     /// The figure is one number.
     Value,
     /// The largest entry of a list.
@@ -41,11 +41,11 @@ enum Pick {
 
 /// One target: figure, what to test, and why that is the target.
 #[derive(Clone, Copy)]
-struct Target {
-    figure: &'static str,
-    pick: Pick,
-    bound: Bound,
-    why: &'static str,
+pub(crate) struct Target {
+    pub(crate) figure: &'static str,
+    pub(crate) pick: Pick,
+    pub(crate) bound: Bound,
+    pub(crate) why: &'static str,
 }
 
 /// A validation problem.
@@ -493,6 +493,24 @@ const HYDROSTATIC_BINARY_TARGETS: [Target; 17] = [
 ];
 
 const PROBLEMS: &[Problem] = &[
+    Problem {
+        name: "test-particle-precession",
+        about: "pressure-free rings (e = 0.05) in the tide of q = 0.1 precess at the dynamical rate (SPH, binary frame)",
+        kind: Kind::Runs(crate::sph_binary_validation::precession_figures),
+        targets: crate::sph_binary_validation::PRECESSION_TARGETS,
+    },
+    Problem {
+        name: "stream-ballistic",
+        about: "pressure-free SPH stream particles from L1: Lubow & Shu angle and the ballistic pericentre",
+        kind: Kind::Runs(crate::sph_binary_validation::stream_figures),
+        targets: crate::sph_binary_validation::STREAM_TARGETS,
+    },
+    Problem {
+        name: "mass-budget",
+        about: "a stream-fed SPH run with accretion and the Roche-lobe sink closes its mass budget",
+        kind: Kind::Runs(crate::sph_binary_validation::budget_figures),
+        targets: crate::sph_binary_validation::BUDGET_TARGETS,
+    },
     Problem {
         name: "fourier-modes",
         about: "planted m = 1, 2, 3 modes and a log spiral measured by the shared mode diagnostics",

@@ -115,11 +115,17 @@ fn missing_required_key_is_named() {
 }
 
 #[test]
-fn a_binary_for_the_sph_solver_is_refused_with_the_reason() {
+fn an_sph_stream_without_its_rate_is_refused_with_the_reason() {
+    let binary = GOOD.replace("kind = \"point-mass\"", "kind = \"binary\"\nq = 0.2");
     assert_rejected(
-        &GOOD.replace("kind = \"point-mass\"", "kind = \"binary\"\nq = 0.2"),
+        &format!("{binary}\n[stream]\nspeed = 0.01\nparticles = 100\noffset = 0.5\n"),
         &[],
-        &["`gravity.kind`", "binary scenes run on the grid"],
+        &[
+            "`stream.mdot` = (absent)",
+            "the mass transfer rate of the SPH stream",
+            "`stream.offset` = 0.5",
+            "in (0, 0.1]",
+        ],
     );
 }
 
