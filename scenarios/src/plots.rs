@@ -151,11 +151,21 @@ pub fn ring_profiles(path: &Path, scene: &Scene, ring: &RingAnalysis) -> Result<
 /// `conservation.png`: relative angular-momentum change and the viscous dissipation rate.
 pub fn conservation(path: &Path, series: &Series) -> Result<(), IoError> {
     let l0 = series.angular_momentum[0];
+    // A run that starts empty (a stream filling a lobe) has L(0) = 0: scale by max |L|.
+    let scale = if l0 != 0.0 {
+        l0
+    } else {
+        series
+            .angular_momentum
+            .iter()
+            .fold(0.0f64, |m, l| m.max(l.abs()))
+            .max(f64::MIN_POSITIVE)
+    };
     let drift: Vec<(f64, f64)> = series
         .time
         .iter()
         .zip(&series.angular_momentum)
-        .map(|(&t, &l)| (t, (l - l0) / l0))
+        .map(|(&t, &l)| (t, (l - l0) / scale))
         .collect();
     let dissipation: Vec<(f64, f64)> = series
         .time
@@ -168,7 +178,14 @@ pub fn conservation(path: &Path, series: &Series) -> Result<(), IoError> {
         let panels = root.split_evenly((2, 1));
         let dmax = drift.iter().fold(1e-16f64, |m, p| m.max(p.1.abs()));
         let mut top = ChartBuilder::on(&panels[0])
-            .caption("Angular momentum: (L(t) - L(0)) / L(0)", ("sans-serif", 20))
+            .caption(
+                if l0 != 0.0 {
+                    "Angular momentum: (L(t) - L(0)) / L(0)"
+                } else {
+                    "Angular momentum: (L(t) - L(0)) / max |L|"
+                },
+                ("sans-serif", 20),
+            )
             .margin(12)
             .x_label_area_size(40)
             .y_label_area_size(90)

@@ -347,7 +347,7 @@ impl Simulation {
             });
         }
         let n = particles.len();
-        let initial_mass = particles.mass.iter().sum();
+        let initial_mass = particles.mass.iter().fold(0.0, |s, m| s + m);
         let mut sim = Self {
             vx_pred: vec![0.0; n],
             vy_pred: vec![0.0; n],

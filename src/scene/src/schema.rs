@@ -419,8 +419,8 @@ pub struct SphConfig {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub accretion_radius: Option<f64>,
     /// Particles farther than this from the origin are removed and counted as lost (length,
-    /// > accretion_radius; default none). In a binary, particles that leave the primary's
-    /// Roche lobe are always removed as lost.
+    /// greater than `accretion_radius`; default none). In a binary, particles that leave the
+    /// primary's Roche lobe are always removed as lost.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub outer_radius: Option<f64>,
 }
