@@ -308,9 +308,10 @@ fn inertial_ring_rate(
 ///
 /// The dynamical rate is the secular precession in the azimuthal mean of the tide (`m = 0`),
 /// so the target rings feel `gravity.tidal_modes = [0]`. In the whole tide test particles
-/// precess faster (by 6, 30 and 50 % at r = 0.2, 0.3, 0.38 for q = 0.1: the non-axisymmetric
-/// orders act at second order, strongly as the 3:1 resonance nears): those rings are measured
-/// against an independent RK4 integration of the same ring in the inertial frame instead.
+/// precess faster (by 11, 31 and 51 % at r = 0.2, 0.3, 0.38 for q = 0.1, measured alike by
+/// the SPH rings and by the RK4 rings: the non-axisymmetric orders act at second order,
+/// strongly as the 3:1 resonance nears): those rings are held to the independent RK4
+/// integration of the same ring in the inertial frame instead.
 pub fn precession_figures(quick: bool, _dir: &Path) -> Result<Summary, Failure> {
     let q = 0.1;
     let b = Binary::new(q).map_err(user)?;
