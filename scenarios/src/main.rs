@@ -34,6 +34,7 @@ mod diagnostic_validation;
 mod grid_validation;
 mod orbital_validation;
 mod ring_validation;
+mod sph_binary_validation;
 mod spruit;
 mod study;
 mod sweep;

@@ -26,6 +26,8 @@
 //!   profiles with its uncertainty, reported as `ν_eff / ν_input`.
 //! - [`conserved`]: total mass, linear momentum and angular momentum, summed
 //!   reproducibly to round-off (the conservation check of the ring test).
+//! - [`eccentricity_vector`]: the mass-weighted eccentricity vector of particles in inertial
+//!   axes (for corotating codes too) and the apsidal precession rate fitted to its phase.
 //! - [`azimuthal_modes`]: azimuthal Fourier amplitudes and phases of Σ(r, φ) (realfft),
 //!   global mode strengths, the spiral pitch angle from the radial derivative of the mode
 //!   phase, its WKB reference, and disk eccentricity from the m = 1 mode and from the
@@ -61,6 +63,7 @@ pub mod bessel;
 pub mod binary_disk;
 pub mod conserved;
 pub mod disk_alpha;
+pub mod eccentricity_vector;
 pub mod gauss_hermite;
 pub mod guiding_centre;
 pub mod least_squares;
@@ -94,6 +97,7 @@ pub use disk_alpha::{
     AnnulusAlpha, AnnulusBudget, DiskAlphaFigures, DiskAlphaSampler, DiskAlphaSettings, ring_mean,
     rows_within,
 };
+pub use eccentricity_vector::{ApsidalPrecession, apsidal_precession, inertial_disc_eccentricity};
 pub use gauss_hermite::GaussHermite;
 pub use guiding_centre::{guiding_centre_radii, guiding_centre_radius};
 pub use line_fit::{LineFit, PowerLaw, line_fit, log_log_slope, power_law_fit};
