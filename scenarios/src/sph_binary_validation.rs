@@ -208,6 +208,7 @@ fn precession_ring(
         smoothing: SmoothingLength::Fixed,
         courant: 0.3,
         force_factor: 0.25,
+        timestepping: roche_scene::Timestepping::Global,
     };
     // dt = f (h/|a|)^{1/2} with |a| ≈ Ω_K² r: Ω_K dt = f (h/r)^{1/2} = 2π / steps_per_orbit.
     let h = r * (TAU / (steps_per_orbit * physics.force_factor)).powi(2);

@@ -17,6 +17,7 @@ pub(crate) fn surface_density<K: Kernel>(
     mass: &[f64],
     h: &[f64],
     cells: &CellList,
+    active: Option<&[bool]>,
     density: &mut [f64],
 ) {
     density
@@ -24,6 +25,9 @@ pub(crate) fn surface_density<K: Kernel>(
         .with_min_len(PAR_MIN_LEN)
         .enumerate()
         .for_each(|(a, rho)| {
+            if active.is_some_and(|active| !active[a]) {
+                return;
+            }
             let (xa, ya, ha) = (x[a], y[a], h[a]);
             let s2 = (K::SUPPORT * ha) * (K::SUPPORT * ha);
             let mut sum = 0.0;

@@ -28,7 +28,15 @@ pub(crate) struct ForceInputs<'a> {
     pub mass: &'a [f64],
     pub h: &'a [f64],
     pub density: &'a [f64],
+    /// Block steps: which particles are evaluated (the others keep their outputs).
+    pub active: Option<&'a [bool]>,
+    /// Block steps: each particle's current step, for the neighbour limiter
+    /// `dt_a ≤ NEIGHBOUR_STEP_RATIO · min_b dt_b` (Saitoh & Makino 2009, ApJ 697, L99).
+    pub neighbour_step: Option<&'a [f64]>,
 }
+
+/// How many times longer than its shortest neighbour's a particle's step may be: two levels.
+pub(crate) const NEIGHBOUR_STEP_RATIO: f64 = 4.0;
 
 /// Per-particle results of the force pass.
 pub(crate) struct ForceOutputs<'a> {
@@ -36,6 +44,8 @@ pub(crate) struct ForceOutputs<'a> {
     pub ay: &'a mut [f64],
     /// Specific viscous heating rate `du/dt`.
     pub heating: &'a mut [f64],
+    /// The particle's own step limit (Courant, force and, with block steps, neighbour).
+    pub dt_limit: &'a mut [f64],
 }
 
 /// Constants of one force evaluation.
@@ -83,8 +93,12 @@ pub(crate) fn accelerations<
         .with_min_len(PAR_MIN_LEN)
         .zip(out.ay.par_iter_mut())
         .zip(out.heating.par_iter_mut())
+        .zip(out.dt_limit.par_iter_mut())
         .enumerate()
-        .map(|(a, ((ax_out, ay_out), du_out))| {
+        .map(|(a, (((ax_out, ay_out), du_out), dt_out))| {
+            if inp.active.is_some_and(|active| !active[a]) {
+                return (f64::INFINITY, 0);
+            }
             let (xa, ya, vxa, vya, ha, rhoa) = (
                 inp.x[a],
                 inp.y[a],
@@ -96,6 +110,7 @@ pub(crate) fn accelerations<
             let press_a = if PRESSURE { c2 / rhoa } else { 0.0 };
             let (mut ax, mut ay, mut du, mut mu_max) = (0.0, 0.0, 0.0, 0.0f64);
             let mut count = 0u64;
+            let mut dt_neighbour = f64::INFINITY;
             // Uniform h: one support for all. Otherwise the larger of the pair's supports; the
             // cell list is built for the largest h, so it covers every pair.
             let s_a = K::SUPPORT * ha;
@@ -122,6 +137,9 @@ pub(crate) fn accelerations<
                         )
                     };
                     count += 1;
+                    if let Some(step) = inp.neighbour_step {
+                        dt_neighbour = dt_neighbour.min(step[b]);
+                    }
                     let mut coeff = if PRESSURE {
                         press_a + c2 / inp.density[b]
                     } else {
@@ -156,8 +174,12 @@ pub(crate) fn accelerations<
                 f64::INFINITY
             };
             let dt_force = params.force_factor * (ha / ax.hypot(ay)).sqrt();
+            let dt = dt_courant
+                .min(dt_force)
+                .min(NEIGHBOUR_STEP_RATIO * dt_neighbour);
+            *dt_out = dt;
             // The particle itself is always within its own support: do not count it.
-            (dt_courant.min(dt_force), count - 1)
+            (dt, count - 1)
         })
         .reduce(|| (f64::INFINITY, 0), |p, q| (p.0.min(q.0), p.1 + q.1))
         .into()

@@ -1,10 +1,11 @@
-//! The SPH simulation: state, kick-drift-kick leapfrog and the time step.
+//! The SPH simulation: state, kick-drift-kick leapfrog and the time step (global, or block
+//! steps in [`block`]).
 
 use std::sync::Arc;
 
 use rayon::prelude::*;
 use roche_potential::{Binary, PointMass, TidalField, TidalTable};
-use roche_scene::{Gravity, Scene, Smoothing, Viscosity};
+use roche_scene::{Gravity, Scene, Smoothing, Timestepping, Viscosity};
 
 use crate::budget::{BudgetSums, MassBudget};
 use crate::density::surface_density;
@@ -85,6 +86,8 @@ macro_rules! with_field {
         }
     };
 }
+
+mod block;
 
 /// Where particles enter and leave: the L1 stream and the sinks.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -189,6 +192,8 @@ pub struct Physics {
     pub courant: f64,
     /// Factor of the force limit `dt = f (h / |a|)^{1/2}`.
     pub force_factor: f64,
+    /// One global step, or power-of-two block steps.
+    pub timestepping: Timestepping,
 }
 
 impl Physics {
@@ -243,6 +248,7 @@ impl Physics {
             smoothing,
             courant: sph.courant,
             force_factor: sph.force_factor,
+            timestepping: sph.timestepping,
         })
     }
 }
@@ -302,6 +308,10 @@ pub struct Simulation {
     external_force: [f64; 2],
     /// Time integral of the external force so far, as the kicks apply it.
     external_impulse: [f64; 2],
+    /// Each particle's own step limit at its last force evaluation.
+    dt_limit: Vec<f64>,
+    /// Block steps (empty with global steps).
+    levels: block::Levels,
 }
 
 impl Simulation {
@@ -348,6 +358,7 @@ impl Simulation {
         }
         let n = particles.len();
         let initial_mass = particles.mass.iter().fold(0.0, |s, m| s + m);
+        let physics_timestepping = physics.timestepping;
         let mut sim = Self {
             vx_pred: vec![0.0; n],
             vy_pred: vec![0.0; n],
@@ -375,6 +386,11 @@ impl Simulation {
             uniform_h: false,
             external_force: [0.0; 2],
             external_impulse: [0.0; 2],
+            dt_limit: vec![0.0; n],
+            levels: match physics_timestepping {
+                Timestepping::Global => block::Levels::default(),
+                Timestepping::Block => block::Levels::synchronised(n),
+            },
         };
         let h0 = sim
             .particles
@@ -492,8 +508,10 @@ impl Simulation {
             self.scratch.capacity(),
             self.scratch_id.capacity(),
             self.fates.capacity(),
+            self.dt_limit.capacity(),
         ]
         .into_iter()
+        .chain(self.levels.capacity(self.physics.timestepping))
         .min()
         .unwrap_or(0)
     }
@@ -522,8 +540,12 @@ impl Simulation {
             &mut self.vx_pred,
             &mut self.vy_pred,
             &mut self.scratch,
+            &mut self.dt_limit,
         ] {
             v.reserve_exact(target - v.len());
+        }
+        if self.physics.timestepping == Timestepping::Block {
+            self.levels.reserve(target);
         }
         for v in [&mut p.id, &mut self.scratch_id] {
             v.reserve_exact(target - v.len());
@@ -553,7 +575,13 @@ impl Simulation {
 
     /// Advances by one step, shortened if needed so as not to pass `t_stop`; the steps before
     /// `t_stop` are evened out so that the last one is not a sliver.
+    ///
+    /// With block steps this is one block (all particles synchronised at its end; `dt` of the
+    /// report is the block's length).
     pub fn step_towards(&mut self, t_stop: f64) -> Result<StepReport, NumericalFailure> {
+        if self.physics.timestepping == Timestepping::Block {
+            return self.block_towards(t_stop);
+        }
         let remaining = t_stop - self.time;
         let dt = if remaining <= self.dt_next {
             remaining
@@ -578,8 +606,11 @@ impl Simulation {
         Ok(())
     }
 
-    /// One kick-drift-kick step of length `dt`.
+    /// One kick-drift-kick step of length `dt` (with block steps: one block of length `dt`).
     pub fn step(&mut self, dt: f64) -> Result<(), NumericalFailure> {
+        if self.physics.timestepping == Timestepping::Block {
+            return self.block_towards(self.time + dt).map(|_| ());
+        }
         let gravity = self.physics.gravity.clone();
         with_field!(&gravity, g => self.step_in(dt, g))
     }
@@ -589,29 +620,8 @@ impl Simulation {
         {
             let p = &mut self.particles;
             kick(&mut p.vx, &mut p.vy, &self.ax, &self.ay, half);
-            if G::COROTATING {
-                // The drift rotates the axes by −Ω dt; the stored a^n turns with them (it
-                // enters the velocity prediction below).
-                let rot = (dt.cos(), dt.sin());
-                p.x.par_iter_mut()
-                    .zip(p.y.par_iter_mut())
-                    .zip(p.vx.par_iter_mut().zip(p.vy.par_iter_mut()))
-                    .zip(self.ax.par_iter_mut().zip(self.ay.par_iter_mut()))
-                    .for_each(|(((x, y), (vx, vy)), (ax, ay))| {
-                        corotating_drift(rot, dt, x, y, vx, vy);
-                        let (c, s) = rot;
-                        (*ax, *ay) = (c * *ax + s * *ay, -s * *ax + c * *ay);
-                    });
-            } else {
-                p.x.par_iter_mut()
-                    .zip(p.y.par_iter_mut())
-                    .zip(p.vx.par_iter().zip(p.vy.par_iter()))
-                    .for_each(|((x, y), (vx, vy))| {
-                        *x += dt * vx;
-                        *y += dt * vy;
-                    });
-            }
         }
+        self.drift::<G>(dt);
         if self.boundaries.sinks.any() {
             self.remove_sunk();
         }
@@ -620,7 +630,12 @@ impl Simulation {
             self.inject(&stream, self.time + dt);
         }
         let n = self.particles.len();
-        for v in [&mut self.vx_pred, &mut self.vy_pred, &mut self.heating] {
+        for v in [
+            &mut self.vx_pred,
+            &mut self.vy_pred,
+            &mut self.heating,
+            &mut self.dt_limit,
+        ] {
             v.resize(n, 0.0);
         }
         self.sort_into_cells();
@@ -673,6 +688,37 @@ impl Simulation {
         self.check_health(t_start)
     }
 
+    /// Moves every particle along its free flow for `dt` (straight lines; in the corotating
+    /// frame the exact rotating drift, which also turns the stored accelerations with the
+    /// axes).
+    fn drift<G: ExternalField>(&mut self, dt: f64) {
+        {
+            let p = &mut self.particles;
+            if G::COROTATING {
+                // The drift rotates the axes by −Ω dt; the stored a^n turns with them (it
+                // enters the velocity prediction below).
+                let rot = (dt.cos(), dt.sin());
+                p.x.par_iter_mut()
+                    .zip(p.y.par_iter_mut())
+                    .zip(p.vx.par_iter_mut().zip(p.vy.par_iter_mut()))
+                    .zip(self.ax.par_iter_mut().zip(self.ay.par_iter_mut()))
+                    .for_each(|(((x, y), (vx, vy)), (ax, ay))| {
+                        corotating_drift(rot, dt, x, y, vx, vy);
+                        let (c, s) = rot;
+                        (*ax, *ay) = (c * *ax + s * *ay, -s * *ax + c * *ay);
+                    });
+            } else {
+                p.x.par_iter_mut()
+                    .zip(p.y.par_iter_mut())
+                    .zip(p.vx.par_iter().zip(p.vy.par_iter()))
+                    .for_each(|((x, y), (vx, vy))| {
+                        *x += dt * vx;
+                        *y += dt * vy;
+                    });
+            }
+        }
+    }
+
     /// Removes the particles the sinks claim, in place and in order, counting them in the
     /// budget, and renumbers the ids of the rest to `0..N` in their previous order.
     fn remove_sunk(&mut self) {
@@ -721,6 +767,8 @@ impl Simulation {
             &mut p.density,
             &mut self.ax,
             &mut self.ay,
+            &mut self.heating,
+            &mut self.dt_limit,
         ] {
             let mut k = 0;
             v.retain(|_| {
@@ -728,6 +776,7 @@ impl Simulation {
                 fates[k - 1] == Fate::Stays
             });
         }
+        self.levels.retain(fates);
         let mut k = 0;
         p.id.retain(|_| {
             k += 1;
@@ -760,6 +809,7 @@ impl Simulation {
             p.push(x, y, px, py, stream.particle_mass, stream.h);
             self.ax.push(0.0);
             self.ay.push(0.0);
+            self.levels.push_newborn();
             self.budget.injected.add(stream.particle_mass);
             self.budget.injected_particles += 1;
         }
@@ -818,19 +868,41 @@ impl Simulation {
             permute(v, order, s);
         }
         permute(&mut p.id, order, &mut self.scratch_id);
+        if self.physics.timestepping == Timestepping::Block {
+            // Inactive particles keep their density, heating and limit between evaluations.
+            for v in [&mut p.density, &mut self.heating, &mut self.dt_limit] {
+                permute(v, order, s);
+            }
+            self.levels.permute(order, s);
+        }
     }
 
     fn update_density(&mut self) {
         let p = &mut self.particles;
-        surface_density::<CubicSpline>(&p.x, &p.y, &p.mass, &p.h, &self.cells, &mut p.density);
+        let active = self.levels.active_mask(self.physics.timestepping);
+        surface_density::<CubicSpline>(
+            &p.x,
+            &p.y,
+            &p.mass,
+            &p.h,
+            &self.cells,
+            active,
+            &mut p.density,
+        );
     }
 
     fn update_smoothing_lengths(&mut self) {
         if let SmoothingLength::Variable { h_factor } = self.physics.smoothing {
             let p = &mut self.particles;
+            let active = self.levels.active_mask(self.physics.timestepping);
             p.h.par_iter_mut()
                 .zip(p.mass.par_iter().zip(p.density.par_iter()))
-                .for_each(|(h, (m, rho))| *h = h_factor * (m / rho).sqrt());
+                .enumerate()
+                .for_each(|(i, (h, (m, rho)))| {
+                    if active.is_none_or(|a| a[i]) {
+                        *h = h_factor * (m / rho).sqrt();
+                    }
+                });
         }
     }
 
@@ -885,11 +957,14 @@ impl Simulation {
             mass: &p.mass,
             h: &p.h,
             density: &p.density,
+            active: self.levels.active_mask(self.physics.timestepping),
+            neighbour_step: self.levels.neighbour_step(self.physics.timestepping),
         };
         let out = ForceOutputs {
             ax: &mut self.ax,
             ay: &mut self.ay,
             heating: &mut self.heating,
+            dt_limit: &mut self.dt_limit,
         };
         let params = ForceParams {
             viscosity,

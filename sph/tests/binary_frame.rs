@@ -19,6 +19,7 @@ fn test_particle_physics(gravity: ExternalGravity) -> Physics {
         smoothing: SmoothingLength::Fixed,
         courant: 0.3,
         force_factor: 0.25,
+        timestepping: roche_scene::Timestepping::Global,
     }
 }
 
@@ -134,6 +135,7 @@ fn stream_fed(mdot: f64) -> Simulation {
         smoothing: SmoothingLength::Variable { h_factor: 1.2 },
         courant: 0.3,
         force_factor: 0.25,
+        timestepping: roche_scene::Timestepping::Global,
     };
     let boundaries = OpenBoundaries {
         stream: Some(L1Stream::new(&b, mdot, 1e-6, 0.05, 0.005, 0.01, 0.005)),

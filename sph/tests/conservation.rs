@@ -59,6 +59,7 @@ fn physics(
         smoothing,
         courant: 0.3,
         force_factor: 0.25,
+        timestepping: roche_scene::Timestepping::Global,
     }
 }
 

@@ -50,5 +50,5 @@ pub use grid::{
 pub use profile::{SteadyAccretionState, viscous_drift};
 pub use schema::{
     Diagnostics, Disk, Drift, Eos, EosKind, Gravity, Kernel, NetcdfFormat, Output, Run, Scene,
-    Smoothing, SphConfig, Stream, Viscosity,
+    Smoothing, SphConfig, Stream, Timestepping, Viscosity,
 };

@@ -381,6 +381,19 @@ pub enum Smoothing {
     Variable,
 }
 
+/// How SPH particles share the time step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Timestepping {
+    /// One step for all particles, the smallest any particle needs.
+    #[default]
+    Global,
+    /// Power-of-two block steps `dt_k = Δ / 2^k`, each particle on the level its own limits
+    /// set and within a factor 4 of its neighbours' steps (Saitoh & Makino 2009, ApJ 697,
+    /// L99).
+    Block,
+}
+
 /// The SPH kernel.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -414,6 +427,9 @@ pub struct SphConfig {
     /// Factor of the force time step `dt = f (h / |a|)^{1/2}` (default 0.25).
     #[serde(default = "force_factor_default")]
     pub force_factor: f64,
+    /// `global` (default) or `block` time steps.
+    #[serde(default)]
+    pub timestepping: Timestepping,
     /// Particles closer than this to the primary (the origin) are removed and counted as
     /// accreted (> 0, length; default none).
     #[serde(default, skip_serializing_if = "Option::is_none")]
