@@ -30,6 +30,7 @@ mod sph_run;
 
 mod alpha_validation;
 mod balance_validation;
+mod block_validation;
 mod diagnostic_validation;
 mod grid_validation;
 mod orbital_validation;

@@ -71,12 +71,27 @@ pub fn run_sph_scene(
         (started - built).as_secs_f64(),
     );
     summary.push("particles", sim.len() as i64, "1", "particle count");
+    let levels = sim.level_histogram();
+    let particle_steps = if levels.is_empty() {
+        sim.len() as f64 * sim.steps() as f64
+    } else {
+        levels.iter().sum::<u64>() as f64
+    };
     summary.push(
         "particle_steps_per_second",
-        sim.len() as f64 * sim.steps() as f64 / wall,
+        particle_steps / wall,
         "1/s",
         "particle updates per wall-clock second",
     );
+    if !levels.is_empty() {
+        let used = levels.iter().rposition(|&n| n > 0).map_or(0, |k| k + 1);
+        summary.push(
+            "level_histogram",
+            levels[..used].iter().map(|&n| n as f64).collect::<Vec<_>>(),
+            "1",
+            "block time steps: particle-steps taken on level k (step = block / 2^k), k = 0, 1, ...",
+        );
+    }
     summary.push(
         "mean_neighbours",
         sim.mean_neighbours(),

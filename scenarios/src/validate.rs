@@ -947,6 +947,43 @@ const PROBLEMS: &[Problem] = &[
         ],
     },
     Problem {
+        name: "block-timesteps",
+        about: "the thin-disk SPH ring with global steps, block steps and a wrong block scheme (inactive neighbours not predicted)",
+        kind: Kind::Runs(crate::block_validation::figures),
+        targets: &[
+            Target {
+                figure: "block.levels_used",
+                pick: Pick::Value,
+                bound: Bound::AtLeast(2.0),
+                why: "the ring's force limit (dt ∝ r over 0.65 < r < 1.05) puts it on two levels: the test is not vacuous",
+            },
+            Target {
+                figure: "block.difference_in_sigma",
+                pick: Pick::Value,
+                bound: Bound::AtMost(1.0),
+                why: "block steps spread the ring as global steps do, within the fits' combined standard error",
+            },
+            Target {
+                figure: "control.difference_in_sigma",
+                pick: Pick::Value,
+                bound: Bound::AtLeast(1.0),
+                why: "control: without the prediction of inactive neighbours the agreement target fails",
+            },
+            Target {
+                figure: "global.angular_momentum_rel_drift",
+                pick: Pick::Value,
+                bound: Bound::AtMost(1e-13),
+                why: "global steps: antisymmetric central pair forces conserve L to round-off",
+            },
+            Target {
+                figure: "block.angular_momentum_drift_per_orbit",
+                pick: Pick::Value,
+                bound: Bound::AtMost(1e-4),
+                why: "block steps: the pair kicks between levels are applied at different times, an O(dt^2) drift (second order: sph/tests/block_steps.rs); measured, bounded well below the viscous evolution",
+            },
+        ],
+    },
+    Problem {
         name: "ring-viscosity-response",
         about: "thin-disk ring (l^2/nu = 200) from circular orbits, SPH and grid: viscosity x 0.5, 1, 2 and off",
         kind: Kind::Runs(crate::ring_validation::response_figures),

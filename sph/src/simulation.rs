@@ -880,15 +880,8 @@ impl Simulation {
     fn update_density(&mut self) {
         let p = &mut self.particles;
         let active = self.levels.active_mask(self.physics.timestepping);
-        surface_density::<CubicSpline>(
-            &p.x,
-            &p.y,
-            &p.mass,
-            &p.h,
-            &self.cells,
-            active,
-            &mut p.density,
-        );
+        let (x, y) = self.levels.seen_positions(&p.x, &p.y);
+        surface_density::<CubicSpline>(x, y, &p.mass, &p.h, &self.cells, active, &mut p.density);
     }
 
     fn update_smoothing_lengths(&mut self) {
@@ -949,9 +942,10 @@ impl Simulation {
         gravity: &G,
     ) -> crate::forces::ForceSummary {
         let p = &self.particles;
+        let (x, y) = self.levels.seen_positions(&p.x, &p.y);
         let inp = ForceInputs {
-            x: &p.x,
-            y: &p.y,
+            x,
+            y,
             vx: &self.vx_pred,
             vy: &self.vy_pred,
             mass: &p.mass,

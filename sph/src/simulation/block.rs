@@ -55,6 +55,11 @@ pub(super) struct Levels {
     now: u64,
     /// Particle-steps taken on each level so far (level `k`: `Δ / 2^k` of its block).
     steps_on_level: Vec<u64>,
+    /// Whether inactive neighbours are seen at their drifted (predicted) positions; off only
+    /// as a validation control, which then fills `stale_x`, `stale_y`.
+    predict_inactive: bool,
+    stale_x: Vec<f64>,
+    stale_y: Vec<f64>,
 }
 
 impl Levels {
@@ -68,6 +73,9 @@ impl Levels {
             scratch: Vec::with_capacity(n),
             now: 0,
             steps_on_level: vec![0; TICK_BITS as usize + 1],
+            predict_inactive: true,
+            stale_x: Vec::new(),
+            stale_y: Vec::new(),
         }
     }
 
@@ -138,6 +146,20 @@ impl Levels {
         permute(&mut self.end, order, &mut self.scratch);
         permute(&mut self.ticks, order, &mut self.scratch);
         permute(&mut self.step, order, s);
+    }
+
+    /// The positions the density and force passes see: the particles' own, or with the
+    /// control on, the inactive ones' stale positions.
+    pub(super) fn seen_positions<'a>(
+        &'a self,
+        x: &'a [f64],
+        y: &'a [f64],
+    ) -> (&'a [f64], &'a [f64]) {
+        if self.predict_inactive || self.stale_x.len() != x.len() {
+            (x, y)
+        } else {
+            (&self.stale_x, &self.stale_y)
+        }
     }
 
     /// Particle-steps per level so far.
@@ -233,6 +255,19 @@ impl Simulation {
             let lv = &mut self.levels;
             lv.active.clear();
             lv.active.extend(lv.end.iter().map(|&e| e == next));
+            if !lv.predict_inactive {
+                // The control: inactive particles where their step began (undo the straight
+                // drift since; inertial frame only).
+                let p = &self.particles;
+                lv.stale_x.clear();
+                lv.stale_y.clear();
+                for i in 0..p.len() {
+                    let since_start = (next + lv.ticks[i] - lv.end[i]) as f64 * tick;
+                    let back = if lv.active[i] { 0.0 } else { since_start };
+                    lv.stale_x.push(p.x[i] - back * p.vx[i]);
+                    lv.stale_y.push(p.y[i] - back * p.vy[i]);
+                }
+            }
             self.update_density();
             {
                 // Velocities at t_new: the mid-step momentum advanced by the elapsed time.
@@ -323,6 +358,14 @@ impl Simulation {
                 }
             }
         }
+    }
+
+    /// A deliberately wrong block scheme, for the `block-timesteps` control: the active
+    /// particles see their inactive neighbours where those began their steps instead of at
+    /// their drifted positions (an `O(v dt)` error in the pair separation). Inertial frames
+    /// only.
+    pub fn disable_inactive_prediction(&mut self) {
+        self.levels.predict_inactive = false;
     }
 
     /// Particle-steps taken on each level `k` (step `Δ / 2^k` of its block) so far; empty
