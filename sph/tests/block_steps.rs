@@ -106,3 +106,64 @@ fn block_angular_momentum_drift_is_second_order() {
     // And small: 1e-4 per orbit at the default factors.
     assert!(coarse < 3e-4, "|ΔL/L| per orbit = {coarse:e}");
 }
+
+/// A ring in the binary with an L1 stream, accretion and the lobe sink (the corotating drift,
+/// injection on the level the newborn's own limit sets, and order-stable removal).
+const STREAM_DISK: &str = r#"name = "block-stream"
+[gravity]
+kind = "binary"
+q = 0.2
+[disk]
+profile = "gaussian-ring"
+sigma0 = 0.01
+r0 = 0.3
+width = 0.02
+[eos]
+kind = "isothermal"
+sound_speed = 0.02
+[viscosity]
+kind = "sph-linear"
+zeta = 1.0
+[sph]
+particles = 600
+rings = 8
+smoothing = "variable"
+h = 0.006
+accretion_radius = 0.2
+timestepping = "block"
+[stream]
+speed = 0.05
+mdot = 1e-4
+particles = 600
+offset = 0.01
+[run]
+t_end = 1.0
+snapshots = 1
+"#;
+
+#[test]
+fn block_stream_disk_does_not_depend_on_the_thread_count() {
+    let scene = roche_scene::Scene::parse(STREAM_DISK, "block-stream", &[]).unwrap();
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            let mut sim = Simulation::new(&scene).unwrap();
+            sim.run_until(0.5).unwrap();
+            let b = sim.mass_budget();
+            (
+                sim.particles().in_id_order(),
+                b.accreted.to_bits(),
+                b.injected.to_bits(),
+            )
+        })
+    };
+    let (a, acc_a, inj_a) = run(1);
+    let (b, acc_b, inj_b) = run(3);
+    assert_eq!(a, b, "particle state differs between 1 and 3 threads");
+    assert_eq!((acc_a, inj_a), (acc_b, inj_b));
+    // Not vacuous: the stream injected particles (300 due by t = 0.5).
+    assert!(f64::from_bits(inj_a) > 0.0);
+}
