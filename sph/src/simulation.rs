@@ -925,7 +925,8 @@ impl Simulation {
         }
         self.dissipation_rate = by_id.iter().sum();
         self.scratch = by_id;
-        self.external_force = if G::PRESENT {
+        // (Block steps account the impulse per kick instead.)
+        self.external_force = if G::PRESENT && self.physics.timestepping == Timestepping::Global {
             let p = &self.particles;
             (0..p.len()).fold([0.0; 2], |[fx, fy], i| {
                 let [gx, gy] = g.acceleration(p.x[i], p.y[i]);
