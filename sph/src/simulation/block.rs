@@ -18,6 +18,10 @@
 //! The stream's new particles enter at the event where they are born, are evaluated there and
 //! start on the level their own limit sets.
 //!
+//! The neighbour limiter acts when a particle chooses its next step; a sleeping particle is
+//! not woken early when a neighbour drops to a short level (the second half of Saitoh &
+//! Makino's prescription), so the mismatch can grow by the sleeper's remaining step.
+//!
 //! The pair forces of an active particle and an inactive neighbour are applied at different
 //! times, so linear and angular momentum are no longer conserved to round-off; the drift is
 //! measured (the `block-timesteps` validation problem).
