@@ -270,6 +270,7 @@ fn draw_polar_map(
     n_phi: usize,
     density: &[f64],
     overlay: &[Curve<'_>],
+    particles: &[(f64, f64)],
 ) -> Result<(Range<i32>, Range<i32>), String> {
     let r_out = r_faces[r_faces.len() - 1];
     let scale = log_scale_range(density);
@@ -327,6 +328,14 @@ fn draw_polar_map(
         }
     }
     let pixels = chart.plotting_area().get_pixel_range();
+    chart
+        .draw_series(
+            particles
+                .iter()
+                .filter(|(x, y)| x.abs() <= r_out && y.abs() <= r_out)
+                .map(|&p| Pixel::new(p, WHITE)),
+        )
+        .map_err(|e| e.to_string())?;
     for (n, curve) in overlay.iter().enumerate() {
         let style = OVERLAY[n % OVERLAY.len()].stroke_width(2);
         let inside = curve
@@ -403,10 +412,58 @@ pub fn polar_density_map(
     density: &[f64],
     overlay: &[Curve<'_>],
 ) -> Result<(), IoError> {
+    particle_density_map(path, title, r_faces, n_phi, density, overlay, &[])
+}
+
+/// [`polar_density_map`] with `particles` (their (x, y) positions) drawn as white points over
+/// the map.
+pub fn particle_density_map(
+    path: &Path,
+    title: &str,
+    r_faces: &[f64],
+    n_phi: usize,
+    density: &[f64],
+    overlay: &[Curve<'_>],
+    particles: &[(f64, f64)],
+) -> Result<(), IoError> {
     check_polar(r_faces, n_phi, density).map_err(|e| IoError::new(path, e))?;
     png(path, MAP_SIZE, |root| {
-        draw_polar_map(root, title, r_faces, n_phi, density, overlay).map(|_| ())
+        draw_polar_map(root, title, r_faces, n_phi, density, overlay, particles).map(|_| ())
     })
+}
+
+/// The Σ map of a disk in `binary`'s frame (secondary on +x), whichever solver made it: the
+/// primary's Roche lobe, the 3:1 resonance radius `r₃₁` and the tidal truncation radius
+/// `0.60/(1+q)` (Paczyński 1977) drawn over it, and the particles of a particle run.
+pub(crate) fn binary_density_map(
+    path: &Path,
+    title: &str,
+    binary: &Binary,
+    (r_faces, n_phi): (&[f64], usize),
+    density: &[f64],
+    particles: &[(f64, f64)],
+) -> Result<(), IoError> {
+    let (lobe, truncation) = lobe_and_circle(binary, binary.tidal_truncation_paczynski());
+    let (_, resonance) = lobe_and_circle(binary, binary.resonance_radius_31());
+    let curves = [
+        Curve {
+            label: "Roche lobe of the primary",
+            points: &lobe,
+            dashed: false,
+        },
+        Curve {
+            label: "tidal truncation radius 0.60/(1+q)",
+            points: &truncation,
+            dashed: true,
+        },
+        Curve {
+            label: "3:1 resonance radius",
+            points: &resonance,
+            dashed: true,
+        },
+    ];
+    let title = format!("{title} (corotating frame, secondary on +x)");
+    particle_density_map(path, &title, r_faces, n_phi, density, &curves, particles)
 }
 
 // ---------------------------------------------------------------------------------------
@@ -1080,7 +1137,7 @@ mod tests {
             crate::plots::ensure_font();
             let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
             root.fill(&WHITE).unwrap();
-            let px = draw_polar_map(&root, "quadrant", &faces, 4, &density, &[]).unwrap();
+            let px = draw_polar_map(&root, "quadrant", &faces, 4, &density, &[], &[]).unwrap();
             root.present().unwrap();
             px
         };

@@ -27,7 +27,7 @@ use roche_scene::{Disk, Gravity, Scene};
 use crate::Failure;
 use crate::disk_summary;
 use crate::grid_disk::{GridDiskFigures, GridDiskMeasurement, inertial_v_phi};
-use crate::grid_plots::{self, BinaryProfiles, Panel, binary_plots, lobe_and_circle};
+use crate::grid_plots::{self, BinaryProfiles, Panel, binary_plots};
 use crate::plots;
 use crate::ring_analysis::{self, RingAnalysis, RingProfiles};
 use crate::run_loop::{
@@ -326,36 +326,24 @@ pub(crate) fn grid_figures(
     let title = format!("{} at t = {:.4}", scene.name, data.time);
     match data.mesh {
         PlotMesh::Polar { r_edges, n_phi } => {
-            let overlay = match &scene.gravity {
-                Gravity::Binary { q, .. } => Binary::new(*q)
-                    .ok()
-                    .map(|b| lobe_and_circle(&b, b.tidal_truncation_paczynski())),
+            let path = dir.join("density.png");
+            let binary = match &scene.gravity {
+                Gravity::Binary { q, .. } => Binary::new(*q).ok(),
                 _ => None,
             };
-            let curves: Vec<grid_plots::Curve<'_>> = overlay
-                .as_ref()
-                .map(|(lobe, circle)| {
-                    vec![
-                        grid_plots::Curve {
-                            label: "Roche lobe of the primary",
-                            points: lobe,
-                            dashed: false,
-                        },
-                        grid_plots::Curve {
-                            label: "tidal truncation radius 0.60/(1+q)",
-                            points: circle,
-                            dashed: true,
-                        },
-                    ]
-                })
-                .unwrap_or_default();
-            let title = if overlay.is_some() {
-                format!("{title} (corotating frame, secondary on +x)")
-            } else {
-                title.clone()
-            };
-            let path = dir.join("density.png");
-            grid_plots::polar_density_map(&path, &title, r_edges, n_phi, data.density, &curves)?;
+            match &binary {
+                Some(binary) => grid_plots::binary_density_map(
+                    &path,
+                    &title,
+                    binary,
+                    (r_edges, n_phi),
+                    data.density,
+                    &[],
+                )?,
+                None => {
+                    grid_plots::polar_density_map(&path, &title, r_edges, n_phi, data.density, &[])?
+                }
+            }
             written.push(path);
             if let Some(b) = &data.binary {
                 written.extend(binary_plots(dir, scene, b)?);

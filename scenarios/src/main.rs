@@ -26,6 +26,7 @@ mod grid_disk;
 mod grid_run;
 mod ring_analysis;
 mod snapshot_start;
+mod sph_disk;
 mod sph_run;
 
 mod alpha_validation;

@@ -9,15 +9,19 @@ use roche_diagnostics::conserved::{angular_momentum, linear_momentum, total_mass
 use roche_io::{
     AttrValue, BudgetSeries, Format, ParticleSnapshot, Series, Summary, snapshot_file_name,
 };
-use roche_scene::Scene;
+use roche_potential::Binary;
+use roche_scene::{Gravity, Scene};
 use roche_sph::Simulation;
 
 use crate::Failure;
+use crate::disk_summary;
+use crate::grid_plots::{self, BinaryProfiles, binary_plots};
 use crate::plots;
 use crate::ring_analysis::{self, RingAnalysis, RingSnapshot};
 use crate::run_loop::{
     RunOutcome, SeriesFile, file_attributes, prepare_dir, run_figures, run_loop,
 };
+use crate::sph_disk::SphDiskMeasurement;
 
 /// Runs a validated SPH scene into `dir` in the NetCDF `format`.
 pub fn run_sph_scene(
@@ -46,6 +50,7 @@ pub fn run_sph_scene(
     let momentum_scale: f64 = (0..p0.len())
         .map(|i| p0.mass[i] * p0.vx[i].hypot(p0.vy[i]))
         .sum();
+    let mut measurement = SphDiskMeasurement::new(scene);
     let started = Instant::now();
     let wall = run_loop(
         &mut sim,
@@ -57,7 +62,12 @@ pub fn run_sph_scene(
         },
         progress,
         &mut series,
-        &mut |sim, series| record(sim, series, &mut impulses),
+        &mut |sim, series| {
+            record(sim, series, &mut impulses);
+            if let Some(m) = &mut measurement {
+                m.sample(sim);
+            }
+        },
         &mut |sim, k| write_snapshot(sim, dir, k, &meta, format, &mut ring_snaps),
     )?;
 
@@ -100,14 +110,28 @@ pub fn run_sph_scene(
     if let Some(ring) = &ring {
         ring.push_figures(&mut summary);
     }
+    let binary = measurement.as_mut().and_then(|m| m.finish(&sim));
+    if let Some(b) = &binary {
+        disk_summary::push_binary(&mut summary, b);
+    }
     roche_io::write_summary(&dir.join("summary.json"), &summary).map_err(io)?;
     if scene.output.plots {
         sph_figures(dir, scene, ring.as_ref(), &series, &ring_snaps).map_err(io)?;
+        if let (Some(m), Some(b)) = (&measurement, &binary) {
+            binary_figures(
+                dir,
+                scene,
+                &sim,
+                m,
+                &BinaryProfiles::from_figures(b, &series),
+            )
+            .map_err(io)?;
+        }
     }
     Ok(RunOutcome {
         dir: dir.to_path_buf(),
         summary,
-        binary: None,
+        binary,
     })
 }
 
@@ -136,6 +160,44 @@ pub(crate) fn sph_figures(
         plots::particles(&path, snaps)?;
         written.push(path);
     }
+    Ok(written)
+}
+
+/// The PNGs of an SPH binary run, those of a grid binary run: `density.png` (the binned Σ of
+/// the last state in the binary frame, with the Roche lobe, `r₃₁`, the truncation radius and
+/// the particles), `alpha.png`, `modes.png` and `history.png`. Returns the files written.
+fn binary_figures(
+    dir: &Path,
+    scene: &Scene,
+    sim: &Simulation,
+    measurement: &SphDiskMeasurement,
+    profiles: &BinaryProfiles<'_>,
+) -> Result<Vec<PathBuf>, roche_io::IoError> {
+    let Gravity::Binary { q, .. } = &scene.gravity else {
+        return Ok(Vec::new());
+    };
+    let Ok(binary) = Binary::new(*q) else {
+        return Ok(Vec::new());
+    };
+    let p = sim.particles();
+    let positions: Vec<(f64, f64)> = p.x.iter().copied().zip(p.y.iter().copied()).collect();
+    let mesh = measurement.mesh();
+    let path = dir.join("density.png");
+    grid_plots::binary_density_map(
+        &path,
+        &format!(
+            "{} at t = {:.4}: binned Sigma and {} particles",
+            scene.name,
+            sim.time(),
+            p.len()
+        ),
+        &binary,
+        (mesh.edges(), mesh.n_phi()),
+        measurement.sigma(),
+        &positions,
+    )?;
+    let mut written = vec![path];
+    written.extend(binary_plots(dir, scene, profiles)?);
     Ok(written)
 }
 

@@ -164,11 +164,13 @@ pub enum ViscosityForm {
 pub enum SmoothingLength {
     /// Every particle keeps its initial `h`.
     Fixed,
-    /// After each density pass, `h_a ← h_factor (m_a / Σ_a)^{1/2}` for the next step (the
-    /// update lags the density by one step, which keeps one density pass per step).
+    /// After each density pass, `h_a ← min(h_factor (m_a / Σ_a)^{1/2}, h_max)` for the next
+    /// step (the update lags the density by one step, which keeps one density pass per step).
     Variable {
         /// `h_factor` of the scene.
         h_factor: f64,
+        /// The cap `sph.h_max` (`f64::INFINITY`: none).
+        h_max: f64,
     },
 }
 
@@ -233,6 +235,7 @@ impl Physics {
             Smoothing::Fixed => SmoothingLength::Fixed,
             Smoothing::Variable => SmoothingLength::Variable {
                 h_factor: sph.h_factor,
+                h_max: sph.h_max.unwrap_or(f64::INFINITY),
             },
         };
         Ok(Self {
@@ -826,11 +829,11 @@ impl Simulation {
     }
 
     fn update_smoothing_lengths(&mut self) {
-        if let SmoothingLength::Variable { h_factor } = self.physics.smoothing {
+        if let SmoothingLength::Variable { h_factor, h_max } = self.physics.smoothing {
             let p = &mut self.particles;
             p.h.par_iter_mut()
                 .zip(p.mass.par_iter().zip(p.density.par_iter()))
-                .for_each(|(h, (m, rho))| *h = h_factor * (m / rho).sqrt());
+                .for_each(|(h, (m, rho))| *h = (h_factor * (m / rho).sqrt()).min(h_max));
         }
     }
 

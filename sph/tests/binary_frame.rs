@@ -131,7 +131,10 @@ fn stream_fed(mdot: f64) -> Simulation {
             zeta: 1.0,
             eta: 0.1,
         }),
-        smoothing: SmoothingLength::Variable { h_factor: 1.2 },
+        smoothing: SmoothingLength::Variable {
+            h_factor: 1.2,
+            h_max: f64::INFINITY,
+        },
         courant: 0.3,
         force_factor: 0.25,
     };

@@ -93,7 +93,10 @@ fn linear_momentum_is_conserved_without_external_force() {
     for form in FORMS {
         for smoothing in [
             SmoothingLength::Fixed,
-            SmoothingLength::Variable { h_factor: 1.2 },
+            SmoothingLength::Variable {
+                h_factor: 1.2,
+                h_max: f64::INFINITY,
+            },
         ] {
             let mut sim = Simulation::from_particles(
                 random_particles(2000, 7),
@@ -148,7 +151,10 @@ fn results_do_not_depend_on_the_thread_count() {
                 physics(
                     Some(PointMass::new(1.0)),
                     FORMS[0],
-                    SmoothingLength::Variable { h_factor: 1.2 },
+                    SmoothingLength::Variable {
+                        h_factor: 1.2,
+                        h_max: f64::INFINITY,
+                    },
                 ),
             )
             .unwrap();

@@ -405,6 +405,12 @@ pub struct SphConfig {
     /// `h_factor` in `h = h_factor (m / Σ)^{1/2}` for variable smoothing (default 1.2).
     #[serde(default = "h_factor_default")]
     pub h_factor: f64,
+    /// Largest smoothing length of variable smoothing (length, ≥ `h`; default none). An
+    /// isolated particle (a stream particle just born into an empty lobe) has `Σ = m W(0)/h²`,
+    /// so `h_factor (m/Σ)^{1/2}` grows it by `h_factor/W(0)^{1/2}` (1.78 for the cubic spline
+    /// and 1.2) every step until it finds neighbours; the cap stops that.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub h_max: Option<f64>,
     /// The smoothing kernel (default `cubic-spline`).
     #[serde(default = "cubic_spline")]
     pub kernel: Kernel,
@@ -469,6 +475,14 @@ pub struct Diagnostics {
     /// ring with `viscosity.kind = "none"`: the control that must fit ν ≈ 0.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reference_viscosity: Option<f64>,
+    /// Rings of the log-polar mesh an SPH binary run's particles are binned onto, from the
+    /// accretion radius to L1 (in [4, 1000]; default [`Diagnostics::SPH_BIN_RINGS`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub n_r: Option<usize>,
+    /// Azimuthal cells of that mesh (in [18, 4096]: m = 8 needs 2·8 + 1 at least, and 18
+    /// keeps the NGP window of m = 8 above one half; default [`Diagnostics::SPH_BIN_SECTORS`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub n_phi: Option<usize>,
 }
 
 impl Default for Diagnostics {
@@ -479,11 +493,20 @@ impl Default for Diagnostics {
             annulus: None,
             transient_window: None,
             reference_viscosity: None,
+            n_r: None,
+            n_phi: None,
         }
     }
 }
 
 impl Diagnostics {
+    /// Default rings of the SPH binning mesh: 24 log-spaced rings over the ~1 decade from
+    /// the accretion radius to L1 (each ring Δr/r ≈ 0.1, several smoothing lengths wide).
+    pub const SPH_BIN_RINGS: usize = 24;
+    /// Default azimuthal cells of the SPH binning mesh: 32, the fewest powers of two that
+    /// keep the NGP window `sinc(π m/n_φ)` of every m ≤ 8 at 0.90 or above.
+    pub const SPH_BIN_SECTORS: usize = 32;
+
     /// The start of the averaging window of a run to `t_end`.
     pub fn window_start(&self, t_end: f64) -> f64 {
         self.average_from.unwrap_or(0.6 * t_end)

@@ -176,6 +176,12 @@ impl Scene {
         if let Some(nu) = d.reference_viscosity {
             c.positive("diagnostics.reference_viscosity", nu);
         }
+        if let Some(n) = d.n_r {
+            c.within_usize("diagnostics.n_r", n, 4, 1000);
+        }
+        if let Some(n) = d.n_phi {
+            c.within_usize("diagnostics.n_phi", n, 18, 4096);
+        }
         c.within_usize("run.snapshots", self.run.snapshots, 1, 100_000);
         c.require(
             self.run.max_steps >= 1,
@@ -584,6 +590,14 @@ impl Scene {
         c.within_usize("sph.rings", sph.rings, 1, sph.particles.max(1));
         c.positive("sph.h", sph.h);
         c.within("sph.h_factor", sph.h_factor, 0.5, true, 5.0, "in [0.5, 5]");
+        if let Some(h_max) = sph.h_max {
+            c.require(
+                h_max.is_finite() && h_max >= sph.h,
+                "sph.h_max",
+                &h_max.to_string(),
+                &format!("a finite length >= sph.h = {}", sph.h),
+            );
+        }
         c.within("sph.courant", sph.courant, 0.0, false, 1.0, "in (0, 1]");
         c.within(
             "sph.force_factor",

@@ -1,0 +1,184 @@
+//! The SPH solver's adapter to the binary-disk measurement of `roche-diagnostics`: at each
+//! sample of a run with `gravity.kind = "binary"` its particles are binned
+//! ([`ParticleBinning`], nearest grid point) onto a log-polar [`PolarMesh`] about the primary
+//! and handed to the same [`BinaryDiskAccumulator`] the grid feeds, so both solvers write the
+//! same figures.
+//!
+//! - **Positions** are the corotating ones about the primary (the SPH binary frame, secondary
+//!   on +x), so `atan2(y, x)` is the binary-frame azimuth the accumulator expects.
+//! - **Velocities** are the particles' canonical momenta `p = ẋ + Ω × x` (`roche_sph`'s
+//!   corotating integrator carries them): the velocity relative to the primary in the
+//!   non-rotating frame, written in corotating axes, i.e. the inertial `v_r`, `v_φ` the view
+//!   asks for, with no `Ω r` to add back.
+//! - **The mesh** runs from the accretion radius (no particle survives inside it) to L1 (the
+//!   lobe's farthest point from the primary; particles beyond the lobe are removed), with
+//!   `diagnostics.n_r` log-spaced rings and `diagnostics.n_phi` sectors (defaults
+//!   [`Diagnostics::SPH_BIN_RINGS`] × [`Diagnostics::SPH_BIN_SECTORS`]).
+//! - **Empty cells** get the floor density [`FLOOR_FRACTION`] × the Σ of one particle in the
+//!   largest cell, far below the disk edge's `diagnostics.edge_fraction` of the peak, and the
+//!   floor's pressure.
+//! - **Pressure** is the isothermal `P = c² Σ`, `c = eos.sound_speed_at(r)` at the ring
+//!   centre (what the SPH equation of state gives a particle there).
+//! - **Viscosity**: the SPH artificial viscosity is no explicit shear stress, so the view has
+//!   none (as a grid run with `viscosity.kind = "none"`).
+//!
+//! The binning and the view's buffers are allocated once; a sample allocates nothing beyond
+//! what the accumulator keeps.
+
+use ndarray::ArrayView2;
+use roche_diagnostics::{
+    BinaryDiskAccumulator, BinaryDiskFigures, BinaryDiskSettings, ParticleBinning, PolarDiskView,
+    PolarMesh,
+};
+use roche_potential::Binary;
+use roche_scene::{Diagnostics, Gravity, Scene};
+use roche_sph::Simulation;
+
+/// The floor density of an empty cell, as a fraction of the Σ one particle gives the largest
+/// cell of the mesh.
+pub(crate) const FLOOR_FRACTION: f64 = 1e-6;
+
+/// The accretion radius assumed for the mesh's inner edge when the scene has none, units of
+/// `a`.
+const DEFAULT_INNER_RADIUS: f64 = 0.02;
+
+/// The binary-disk measurement of an SPH run.
+pub(crate) struct SphDiskMeasurement {
+    buffers: ViewBuffers,
+    accumulator: Box<BinaryDiskAccumulator>,
+}
+
+/// The buffers a particle state is turned into a [`PolarDiskView`] with.
+struct ViewBuffers {
+    binning: ParticleBinning,
+    sigma: Vec<f64>,
+    pressure: Vec<f64>,
+    /// `c²` per ring.
+    sound_speed2: Vec<f64>,
+}
+
+impl SphDiskMeasurement {
+    /// The measurement of `scene`: `Some` for a binary, `None` otherwise.
+    pub fn new(scene: &Scene) -> Option<Self> {
+        let Gravity::Binary { q, tidal_modes } = &scene.gravity else {
+            return None;
+        };
+        let binary = Binary::new(*q).ok()?;
+        let mesh = binning_mesh(scene, &binary);
+        let t_end = scene.run.t_end;
+        let settings = BinaryDiskSettings {
+            binary,
+            tidal_modes: tidal_modes.clone(),
+            window: [scene.diagnostics.window_start(t_end), t_end],
+            transient_window: scene.diagnostics.transient_window,
+            annulus: scene.diagnostics.annulus,
+            edge_fraction: scene.diagnostics.edge_fraction,
+            sound_speed_factor: scene.eos.sound_speed_factor(),
+        };
+        let cells = mesh.n_r() * mesh.n_phi();
+        let sound_speed2 = mesh
+            .centres()
+            .iter()
+            .map(|&r| scene.eos.sound_speed_at(r).powi(2))
+            .collect();
+        let accumulator = Box::new(BinaryDiskAccumulator::new(mesh.clone(), settings)?);
+        Some(Self {
+            buffers: ViewBuffers {
+                binning: ParticleBinning::new(mesh),
+                sigma: vec![0.0; cells],
+                pressure: vec![0.0; cells],
+                sound_speed2,
+            },
+            accumulator,
+        })
+    }
+
+    /// The mesh the particles are binned onto.
+    pub fn mesh(&self) -> &PolarMesh {
+        self.buffers.binning.mesh()
+    }
+
+    /// Adds the state of `sim` if the accumulator wants its time.
+    pub fn sample(&mut self, sim: &Simulation) {
+        if self.accumulator.wants(sim.time()) {
+            self.buffers.bin(sim);
+            self.accumulator.sample(sim.time(), &self.buffers.view());
+        }
+    }
+
+    /// The figures of the run whose final state is `sim`; `None` where too few states were
+    /// sampled. Leaves the final state's Σ (floored) in [`SphDiskMeasurement::sigma`].
+    pub fn finish(&mut self, sim: &Simulation) -> Option<BinaryDiskFigures> {
+        self.buffers.bin(sim);
+        self.accumulator.finish(&self.buffers.view())
+    }
+
+    /// Σ of the last state binned (row-major `n_r × n_φ`, empty cells at the floor).
+    pub fn sigma(&self) -> &[f64] {
+        &self.buffers.sigma
+    }
+}
+
+impl ViewBuffers {
+    /// Bins `sim`'s particles and fills Σ (floored) and P.
+    fn bin(&mut self, sim: &Simulation) {
+        let p = sim.particles();
+        self.binning.bin(&p.x, &p.y, &p.vx, &p.vy, &p.mass);
+        let mesh = self.binning.mesh();
+        let n_phi = mesh.n_phi();
+        let edges = mesh.edges();
+        let largest_cell = (0..mesh.n_r())
+            .map(|i| 0.5 * (edges[i + 1] - edges[i]) * (edges[i + 1] + edges[i]))
+            .fold(0.0, f64::max)
+            * mesh.delta_phi();
+        let lightest = p
+            .mass
+            .iter()
+            .copied()
+            .filter(|&m| m > 0.0)
+            .fold(f64::INFINITY, f64::min);
+        let floor = if lightest.is_finite() {
+            FLOOR_FRACTION * lightest / largest_cell
+        } else {
+            f64::MIN_POSITIVE.sqrt()
+        };
+        let [sigma, _, _] = self.binning.slices();
+        for (k, (s, pr)) in self.sigma.iter_mut().zip(&mut self.pressure).enumerate() {
+            *s = sigma[k].max(floor);
+            *pr = self.sound_speed2[k / n_phi] * *s;
+        }
+    }
+
+    /// The view of the last state binned.
+    fn view(&self) -> PolarDiskView<'_> {
+        let mesh = self.binning.mesh();
+        let shape = (mesh.n_r(), mesh.n_phi());
+        let field = |v| ArrayView2::from_shape(shape, v).expect("one value per cell");
+        let [_, v_r, v_phi] = self.binning.slices();
+        PolarDiskView {
+            mesh,
+            sigma: field(&self.sigma),
+            v_r: field(v_r),
+            v_phi: field(v_phi),
+            pressure: field(&self.pressure),
+            kinematic_viscosity: None,
+        }
+    }
+}
+
+/// The log-polar mesh of `scene`'s binary: the accretion radius (or
+/// [`DEFAULT_INNER_RADIUS`]) to L1, `diagnostics.n_r` × `diagnostics.n_phi` cells.
+fn binning_mesh(scene: &Scene, binary: &Binary) -> PolarMesh {
+    let r_in = scene
+        .sph
+        .as_ref()
+        .and_then(|s| s.accretion_radius)
+        .unwrap_or(DEFAULT_INNER_RADIUS);
+    let d = &scene.diagnostics;
+    PolarMesh::logarithmic(
+        r_in,
+        binary.l1(),
+        d.n_r.unwrap_or(Diagnostics::SPH_BIN_RINGS),
+        d.n_phi.unwrap_or(Diagnostics::SPH_BIN_SECTORS),
+    )
+}
