@@ -28,8 +28,9 @@
 use ndarray::ArrayView2;
 use roche_diagnostics::{
     BinaryDiskAccumulator, BinaryDiskFigures, BinaryDiskSettings, ParticleBinning, PolarDiskView,
-    PolarMesh,
+    PolarMesh, mode_noise, rows_within,
 };
+use roche_io::Summary;
 use roche_potential::Binary;
 use roche_scene::{Diagnostics, Gravity, Scene};
 use roche_sph::Simulation;
@@ -111,6 +112,52 @@ impl SphDiskMeasurement {
     pub fn finish(&mut self, sim: &Simulation) -> Option<BinaryDiskFigures> {
         self.buffers.bin(sim);
         self.accumulator.finish(&self.buffers.view())
+    }
+
+    /// The shot-noise floors of the figures `b` on the last state binned (that of
+    /// [`SphDiskMeasurement::finish`]), into `summary`: `A_m` of the emptiest ring of the
+    /// annulus and of the annulus as a whole, Rayleigh with `⟨A_m²⟩^{½} = N_eff^{−½}`
+    /// ([`mode_noise`]). A single state's floor; the window average over `n` independent
+    /// states lowers the mean square by `n`, and successive samples are not independent.
+    pub fn push_noise_floors(&self, summary: &mut Summary, b: &BinaryDiskFigures) {
+        let binning = &self.buffers.binning;
+        let rows = rows_within(binning.mesh().centres(), b.annulus);
+        if rows.is_empty() {
+            return;
+        }
+        let emptiest = rows
+            .clone()
+            .map(|i| binning.effective_particles(i..i + 1))
+            .fold(f64::INFINITY, f64::min);
+        let whole = binning.effective_particles(rows);
+        summary.push(
+            "binned_particles_per_ring_min",
+            emptiest,
+            "1",
+            "effective particles (sum m)^2 / sum m^2 of the emptiest ring of the annulus, last state",
+        );
+        summary.push(
+            "binned_particles_annulus",
+            whole,
+            "1",
+            "effective particles of the annulus, last state",
+        );
+        if emptiest > 0.0 {
+            summary.push(
+                "mode_noise_floor_ring_rms",
+                mode_noise(emptiest).rms,
+                "1",
+                "shot-noise rms of A_m (m >= 1) of one state on that ring: N_eff^-1/2",
+            );
+        }
+        if whole > 0.0 {
+            summary.push(
+                "mode_noise_floor_annulus_rms",
+                mode_noise(whole).rms,
+                "1",
+                "shot-noise rms of A_m (m >= 1) of one state over the annulus: N_eff^-1/2",
+            );
+        }
     }
 
     /// Σ of the last state binned (row-major `n_r × n_φ`, empty cells at the floor).

@@ -111,8 +111,9 @@ pub fn run_sph_scene(
         ring.push_figures(&mut summary);
     }
     let binary = measurement.as_mut().and_then(|m| m.finish(&sim));
-    if let Some(b) = &binary {
+    if let (Some(m), Some(b)) = (&measurement, &binary) {
         disk_summary::push_binary(&mut summary, b);
+        m.push_noise_floors(&mut summary, b);
     }
     roche_io::write_summary(&dir.join("summary.json"), &summary).map_err(io)?;
     if scene.output.plots {
