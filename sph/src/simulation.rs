@@ -167,11 +167,13 @@ pub enum ViscosityForm {
 pub enum SmoothingLength {
     /// Every particle keeps its initial `h`.
     Fixed,
-    /// After each density pass, `h_a ← h_factor (m_a / Σ_a)^{1/2}` for the next step (the
-    /// update lags the density by one step, which keeps one density pass per step).
+    /// After each density pass, `h_a ← min(h_factor (m_a / Σ_a)^{1/2}, h_max)` for the next
+    /// step (the update lags the density by one step, which keeps one density pass per step).
     Variable {
         /// `h_factor` of the scene.
         h_factor: f64,
+        /// The cap `sph.h_max` (`f64::INFINITY`: none).
+        h_max: f64,
     },
 }
 
@@ -238,6 +240,7 @@ impl Physics {
             Smoothing::Fixed => SmoothingLength::Fixed,
             Smoothing::Variable => SmoothingLength::Variable {
                 h_factor: sph.h_factor,
+                h_max: sph.h_max.unwrap_or(f64::INFINITY),
             },
         };
         Ok(Self {
@@ -885,7 +888,7 @@ impl Simulation {
     }
 
     fn update_smoothing_lengths(&mut self) {
-        if let SmoothingLength::Variable { h_factor } = self.physics.smoothing {
+        if let SmoothingLength::Variable { h_factor, h_max } = self.physics.smoothing {
             let p = &mut self.particles;
             let active = self.levels.active_mask(self.physics.timestepping);
             p.h.par_iter_mut()
@@ -893,7 +896,7 @@ impl Simulation {
                 .enumerate()
                 .for_each(|(i, (h, (m, rho)))| {
                     if active.is_none_or(|a| a[i]) {
-                        *h = h_factor * (m / rho).sqrt();
+                        *h = (h_factor * (m / rho).sqrt()).min(h_max);
                     }
                 });
         }
