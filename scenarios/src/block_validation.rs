@@ -3,27 +3,29 @@
 //!
 //! The ring of `ring-thin-disk.toml` (l = 0.1 at r0 = 0.85, 21,897 particles) spans
 //! 0.65 < r < 1.05, so its force limit `dt ∝ (h / |g|)^{1/2} ∝ r` spreads it over two
-//! levels. It runs with global steps, with block steps, and, as the control, with a
-//! deliberately wrong block scheme: inactive neighbours enter the viscous term at their
-//! mid-step momentum instead of the velocity predicted to the current time. In the shear of
-//! a disk that error, `|a| dt / 2 ≈ Ω² r dt / 2`, is comparable with the pair's relative
-//! velocity `Ω h`, so the viscous stress between the levels is wrong and the fitted ν moves.
-//! The figures are the guiding-centre ν fits (`ring_analysis`) with their standard errors,
-//! the block−global difference in units of their combined error, and the angular-momentum
-//! drift of each scheme (round-off with global steps; per orbit at r0 with block steps).
+//! levels. It runs with global steps and with block steps; the figures are the
+//! guiding-centre ν fits (`ring_analysis`) with their standard errors, the block−global
+//! difference in units of their combined error, and the angular-momentum drift of each
+//! scheme (round-off with global steps; per orbit at r0 with block steps).
+//!
+//! The control is a block run with ζ (and so ν = ζ c h / 8) lowered by 2 %: the agreement
+//! target must resolve a change in the viscous stress that small. Broken block schemes that
+//! keep the pair sums symmetric (inactive neighbours seen where their steps began, or no
+//! neighbour limiter) move the ring's ν by less than its error, because their errors
+//! alternate in sign over each step; what they break is tested on a shock, `block-shock`.
 
 use std::path::Path;
 
 use roche_io::{FigureValue, Summary};
 use roche_scene::Scene;
-use roche_sph::Simulation;
 
 use crate::Failure;
-use crate::ring_analysis::{self, RingProfiles, RingSnapshot};
 use crate::run::run_scene;
 
-/// The thin-disk SPH ring.
+/// The thin-disk SPH ring, its ζ and the control's factor on it.
 const SCENE: &str = include_str!("../ring-thin-disk.toml");
+const ZETA: f64 = 1.0;
+const CONTROL_ZETA: f64 = 0.98;
 
 /// End time and snapshots: t = 8 with 8 snapshots, or t = 2 with 4 for `--quick` (the
 /// guiding-centre fit's error is then 0.15 % of ν).
@@ -38,10 +40,11 @@ fn number(summary: &Summary, name: &str) -> f64 {
     }
 }
 
-/// The ring scene with `timestepping` over `t_end` with `snaps` snapshots.
-fn scene(timestepping: &str, t_end: f64, snaps: usize) -> Result<Scene, Failure> {
+/// The ring scene with `timestepping` and ζ = `zeta` over `t_end` with `snaps` snapshots.
+fn scene(timestepping: &str, t_end: f64, snaps: usize, zeta: f64) -> Result<Scene, Failure> {
     let set = [
         format!("name=\"ring-{timestepping}\""),
+        format!("viscosity.zeta={zeta}"),
         format!("sph.timestepping={timestepping}"),
         format!("run.t_end={t_end}"),
         format!("run.snapshots={snaps}"),
@@ -50,63 +53,14 @@ fn scene(timestepping: &str, t_end: f64, snaps: usize) -> Result<Scene, Failure>
         .map_err(|e| Failure::User(e.to_string()))
 }
 
-/// `Σ m (x v_y − y v_x)`.
-fn angular_momentum(p: &roche_sph::Particles) -> f64 {
-    (0..p.len()).fold(0.0, |l, i| {
-        l + p.mass[i] * (p.x[i] * p.vy[i] - p.y[i] * p.vx[i])
-    })
-}
-
-/// The control run (no prediction of inactive neighbours): its guiding-centre ν ratio,
-/// standard error and largest `|ΔL/L|` at the snapshots.
-fn control(scene: &Scene) -> Result<(f64, f64, f64), Failure> {
-    let fail = |e: String| Failure::User(format!("block-timesteps control: {e}"));
-    let mut sim = Simulation::new(scene).map_err(|e| fail(e.to_string()))?;
-    sim.disable_inactive_prediction();
-    let n = scene.run.snapshots;
-    let mut snaps = Vec::with_capacity(n + 1);
-    let l0 = angular_momentum(sim.particles());
-    let mut drift = 0.0f64;
-    for k in 0..=n {
-        let t = scene.run.t_end * k as f64 / n as f64;
-        sim.run_until(t).map_err(|e| fail(e.to_string()))?;
-        drift = drift.max(((angular_momentum(sim.particles()) - l0) / l0).abs());
-        let p = sim.particles().in_id_order();
-        snaps.push(RingSnapshot {
-            time: sim.time(),
-            x: p.x,
-            y: p.y,
-            vx: p.vx,
-            vy: p.vy,
-            mass: p.mass,
-            ax: Vec::new(),
-            ay: Vec::new(),
-        });
-    }
-    let h = scene.sph.as_ref().map_or(0.0, |s| s.h);
-    let ring = ring_analysis::analyse(
-        scene,
-        RingProfiles::Particles {
-            snaps: &snaps,
-            smoothing: h,
-        },
-    )
-    .ok_or_else(|| fail("the ring analysis found no ring".into()))?;
-    Ok((
-        ring.guiding_nu_ratio(),
-        ring.guiding.uncertainty / ring.nu_predicted,
-        drift,
-    ))
-}
-
-/// `block-timesteps`: the ring with global steps, block steps and the wrong block scheme.
+/// `block-timesteps`: the ring with global steps, block steps and block steps at 0.98 ζ.
 pub fn figures(quick: bool, dir: &Path) -> Result<Summary, Failure> {
     let origin = "validation problem block-timesteps";
     let (t_end, snaps) = duration(quick);
     let mut out = Summary::new();
     let mut fits = Vec::new();
     for label in ["global", "block"] {
-        let scene = scene(label, t_end, snaps)?;
+        let scene = scene(label, t_end, snaps, ZETA)?;
         let run = run_scene(&scene, origin, &dir.join(label), false)?;
         let (nu, err) = (
             number(&run.summary, "guiding.nu_ratio"),
@@ -164,18 +118,18 @@ pub fn figures(quick: bool, dir: &Path) -> Result<Summary, Failure> {
         "1",
         "|nu_block - nu_global| / combined standard error",
     );
-    let (c, ec, drift) = control(&scene("block", t_end, snaps)?)?;
-    out.push(
-        "control.angular_momentum_drift_per_orbit",
-        drift * std::f64::consts::TAU * 0.85f64.powf(1.5) / t_end,
-        "1",
-        "|Delta L / L| per orbit at r0, inactive neighbours not predicted",
+    let control = scene("block", t_end, snaps, CONTROL_ZETA * ZETA)?;
+    let run = run_scene(&control, origin, &dir.join("control"), false)?;
+    // The run's ratios are to its own 0.98 ζ c h / 8: put them in units of the scene's ν.
+    let (c, ec) = (
+        CONTROL_ZETA * number(&run.summary, "guiding.nu_ratio"),
+        CONTROL_ZETA * number(&run.summary, "guiding.nu_ratio_uncertainty"),
     );
     out.push(
         "control.nu_ratio",
         c,
         "1",
-        "guiding-centre nu / (zeta c h / 8), inactive neighbours not predicted",
+        "guiding-centre nu / (zeta c h / 8) of the scene's zeta, block steps at 0.98 zeta",
     );
     out.push(
         "control.difference_in_sigma",

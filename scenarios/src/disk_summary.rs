@@ -502,6 +502,7 @@ pub(crate) fn binary_profiles<'a>(
         annulus: [annulus[0], annulus[1]],
         resonance_31: number(summary, "resonance_radius_31")?,
         disk_radius: number(summary, "disk_radius"),
+        mode_noise_floor: numbers(summary, "mode_noise_floor_profile"),
     })
 }
 

@@ -949,6 +949,26 @@ pub(crate) struct BinaryProfiles<'a> {
     pub resonance_31: f64,
     /// The disk radius, where measured.
     pub disk_radius: Option<f64>,
+    /// Particle runs: the shot-noise rms of `A_m` of one state per ring; rings whose floor
+    /// exceeds [`DRAWN_NOISE_FLOOR`] are left out of the profiles.
+    pub mode_noise_floor: Option<&'a [f64]>,
+}
+
+/// The largest single-state shot-noise rms of `A_m` (`N_eff^{−½}`, 100 effective particles)
+/// of a ring whose α and `A_m` the profiles draw: on emptier rings the noise, not the disk,
+/// sets both.
+pub(crate) const DRAWN_NOISE_FLOOR: f64 = 0.1;
+
+/// `values` with the rings whose noise `floor` exceeds [`DRAWN_NOISE_FLOOR`] set to NaN.
+fn drawn(values: &[f64], floor: Option<&[f64]>) -> Vec<f64> {
+    match floor {
+        Some(floor) => values
+            .iter()
+            .zip(floor)
+            .map(|(&v, &f)| if f <= DRAWN_NOISE_FLOOR { v } else { f64::NAN })
+            .collect(),
+        None => values.to_vec(),
+    }
 }
 
 impl<'a> BinaryProfiles<'a> {
@@ -969,6 +989,7 @@ impl<'a> BinaryProfiles<'a> {
             annulus: b.annulus,
             resonance_31: b.radii.resonance_31,
             disk_radius: b.radii.disk,
+            mode_noise_floor: None,
         }
     }
 }
@@ -992,30 +1013,47 @@ pub(crate) fn binary_plots(
         marks.push(("disk radius", r));
     }
     let alpha_path = dir.join("alpha.png");
+    let floor = b.mode_noise_floor;
+    let (reynolds, mass_flux, angular_momentum) = (
+        drawn(b.alpha_reynolds, floor),
+        drawn(b.alpha_mass_flux, floor),
+        drawn(b.alpha_angular_momentum, floor),
+    );
     let mut alphas = vec![
         Profile {
             label: "alpha_R = (2/3) W/P (Reynolds stress)",
-            values: b.alpha_reynolds,
+            values: &reynolds,
         },
         Profile {
             label: "alpha_M (mass flux, steady zero-torque disk)",
-            values: b.alpha_mass_flux,
+            values: &mass_flux,
         },
         Profile {
             label: "alpha_J = alpha_R - T(<r)/(3 pi r^2 P) (resolved transport)",
-            values: b.alpha_angular_momentum,
+            values: &angular_momentum,
         },
     ];
     let transient_label = b
         .transient_alpha_mass_flux
         .map(|(_, [t0, t1])| format!("alpha_M over the transient window t = {t0:.2}-{t1:.2}"));
-    if let (Some((values, _)), Some(label)) = (b.transient_alpha_mass_flux, &transient_label) {
+    let transient = b
+        .transient_alpha_mass_flux
+        .map(|(values, _)| drawn(values, floor));
+    if let (Some(values), Some(label)) = (&transient, &transient_label) {
         alphas.push(Profile { label, values });
     }
+    let sparse = if floor.is_some() {
+        format!(
+            " (rings of < {:.0} particles not drawn)",
+            DRAWN_NOISE_FLOOR.powi(-2)
+        )
+    } else {
+        String::new()
+    };
     log_profiles(
         &alpha_path,
         &format!(
-            "{}: window-averaged alpha (all three Shakura-Sunyaev: nu = alpha c^2/Omega_K)",
+            "{}: window-averaged alpha, nu = alpha c^2/Omega_K{sparse}",
             scene.name
         ),
         "alpha",
@@ -1024,15 +1062,27 @@ pub(crate) fn binary_plots(
         &marks,
     )?;
     let labels: Vec<String> = (1..=M_MAX.min(4)).map(|m| format!("m = {m}")).collect();
-    let profiles: Vec<Profile<'_>> = labels
+    let amplitudes: Vec<Vec<f64>> = b
+        .mode_amplitude
         .iter()
-        .zip(&b.mode_amplitude)
+        .map(|values| drawn(values, floor))
+        .collect();
+    let mut profiles: Vec<Profile<'_>> = labels
+        .iter()
+        .zip(&amplitudes)
         .map(|(label, values)| Profile { label, values })
         .collect();
+    let floor_drawn = floor.map(|f| drawn(f, floor));
+    if let Some(values) = &floor_drawn {
+        profiles.push(Profile {
+            label: "shot-noise floor of one state, N_eff^-1/2",
+            values,
+        });
+    }
     let modes_path = dir.join("modes.png");
     log_profiles(
         &modes_path,
-        &format!("{}: window-averaged mode amplitudes |c_m|/c_0", scene.name),
+        &format!("{}: window-averaged |c_m|/c_0{sparse}", scene.name),
         "A_m",
         b.radius,
         &profiles,

@@ -31,6 +31,7 @@ mod sph_run;
 
 mod alpha_validation;
 mod balance_validation;
+mod block_shock_validation;
 mod block_validation;
 mod diagnostic_validation;
 mod grid_validation;

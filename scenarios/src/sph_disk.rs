@@ -142,6 +142,22 @@ impl SphDiskMeasurement {
             "1",
             "effective particles of the annulus, last state",
         );
+        let per_ring: Vec<f64> = (0..binning.mesh().n_r())
+            .map(|i| {
+                let n = binning.effective_particles(i..i + 1);
+                if n > 0.0 {
+                    mode_noise(n).rms
+                } else {
+                    f64::INFINITY
+                }
+            })
+            .collect();
+        summary.push(
+            "mode_noise_floor_profile",
+            per_ring,
+            "1",
+            "shot-noise rms of A_m (m >= 1) of one state per ring, N_eff^-1/2 (inf: empty ring)",
+        );
         if emptiest > 0.0 {
             summary.push(
                 "mode_noise_floor_ring_rms",

@@ -133,15 +133,11 @@ pub fn run_sph_scene(
     roche_io::write_summary(&dir.join("summary.json"), &summary).map_err(io)?;
     if scene.output.plots {
         sph_figures(dir, scene, ring.as_ref(), &series, &ring_snaps).map_err(io)?;
-        if let (Some(m), Some(b)) = (&measurement, &binary) {
-            binary_figures(
-                dir,
-                scene,
-                &sim,
-                m,
-                &BinaryProfiles::from_figures(b, &series),
-            )
-            .map_err(io)?;
+        // The profiles as the summary records them, with the per-ring noise floor (as
+        // `roche plot` reads them back).
+        let profiles = disk_summary::binary_profiles(&summary, &series);
+        if let (Some(m), Some(profiles)) = (&measurement, &profiles) {
+            binary_figures(dir, scene, &sim, m, profiles).map_err(io)?;
         }
     }
     Ok(RunOutcome {

@@ -948,7 +948,7 @@ const PROBLEMS: &[Problem] = &[
     },
     Problem {
         name: "block-timesteps",
-        about: "the thin-disk SPH ring with global steps, block steps and a wrong block scheme (inactive neighbours not predicted)",
+        about: "the thin-disk SPH ring with global steps, block steps, and block steps at 0.98 zeta (the control)",
         kind: Kind::Runs(crate::block_validation::figures),
         targets: &[
             Target {
@@ -967,7 +967,7 @@ const PROBLEMS: &[Problem] = &[
                 figure: "control.difference_in_sigma",
                 pick: Pick::Value,
                 bound: Bound::AtLeast(1.0),
-                why: "control: without the prediction of inactive neighbours the agreement target fails",
+                why: "control: a 2 % weaker viscous stress under block steps fails the agreement target, so the target resolves it",
             },
             Target {
                 figure: "global.angular_momentum_rel_drift",
@@ -980,6 +980,49 @@ const PROBLEMS: &[Problem] = &[
                 pick: Pick::Value,
                 bound: Bound::AtMost(1e-4),
                 why: "block steps: the pair kicks between levels are applied at different times, an O(dt^2) drift (second order: sph/tests/block_steps.rs); measured, bounded well below the viscous evolution",
+            },
+        ],
+    },
+    Problem {
+        name: "block-shock",
+        about: "colliding isothermal slabs at Mach 20: global steps, block steps, block steps without Saitoh & Makino's limiter and waking",
+        kind: Kind::Measured(crate::block_shock_validation::figures),
+        targets: &[
+            Target {
+                figure: "global.dissipation_over_jump",
+                pick: Pick::Value,
+                bound: Bound::Within(0.98, 1.02),
+                why: "the shocks dissipate Sigma1 (u + V_s) u^2 W t (isothermal jump conditions); 2 % covers the free edges' expansion (~c^2/u^2 of the flow) and one lattice column of 20",
+            },
+            Target {
+                figure: "global.momentum_drift",
+                pick: Pick::Value,
+                bound: Bound::AtMost(1e-13),
+                why: "global steps: antisymmetric pair forces conserve momentum to round-off",
+            },
+            Target {
+                figure: "block.levels_used",
+                pick: Pick::Value,
+                bound: Bound::AtLeast(6.0),
+                why: "the layer steps hundreds of times shorter than the upstream slabs: the test is not vacuous",
+            },
+            Target {
+                figure: "block.woken",
+                pick: Pick::Value,
+                bound: Bound::AtLeast(1.0),
+                why: "the shocks reach sleeping particles, and the waking acts",
+            },
+            Target {
+                figure: "block.dissipation_over_global",
+                pick: Pick::Value,
+                bound: Bound::Within(0.99, 1.01),
+                why: "block steps dissipate what global steps do, within 1 %: the shock does not overrun the sleepers",
+            },
+            Target {
+                figure: "control.dissipation_over_global",
+                pick: Pick::Value,
+                bound: Bound::Outside(0.99, 1.01),
+                why: "control: without the limiter and the waking the sleepers enter the layer late, and the agreement target fails",
             },
         ],
     },

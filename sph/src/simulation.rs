@@ -565,8 +565,8 @@ impl Simulation {
     /// `∫ F_ext dt`: the momentum the external field has given the particles, integrated the
     /// way the kicks apply it (`dt/2 (F^n + F^{n+1})` per step). The pair forces conserve
     /// momentum, so `P(t) - P(0) - external_impulse()` is round-off in an inertial frame
-    /// without sinks or stream (the corotating drift turns the momenta, and particles that
-    /// come and go carry momentum).
+    /// without sinks or stream (particles that come and go carry momentum). Zero in the
+    /// corotating frame, whose drift turns the momenta.
     pub fn external_impulse(&self) -> [f64; 2] {
         self.external_impulse
     }
@@ -882,9 +882,18 @@ impl Simulation {
 
     fn update_density(&mut self) {
         let p = &mut self.particles;
-        let active = self.levels.active_mask(self.physics.timestepping);
-        let (x, y) = self.levels.seen_positions(&p.x, &p.y);
-        surface_density::<CubicSpline>(x, y, &p.mass, &p.h, &self.cells, active, &mut p.density);
+        let mut scratch = std::mem::take(&mut self.levels.density_scratch);
+        surface_density::<CubicSpline>(
+            &p.x,
+            &p.y,
+            &p.mass,
+            &p.h,
+            &self.cells,
+            self.levels.active_list(self.physics.timestepping),
+            &mut scratch,
+            &mut p.density,
+        );
+        self.levels.density_scratch = scratch;
     }
 
     fn update_smoothing_lengths(&mut self) {
@@ -928,16 +937,18 @@ impl Simulation {
         }
         self.dissipation_rate = by_id.iter().sum();
         self.scratch = by_id;
-        // (Block steps account the impulse per kick instead.)
-        self.external_force = if G::PRESENT && self.physics.timestepping == Timestepping::Global {
-            let p = &self.particles;
-            (0..p.len()).fold([0.0; 2], |[fx, fy], i| {
-                let [gx, gy] = g.acceleration(p.x[i], p.y[i]);
-                [fx + p.mass[i] * gx, fy + p.mass[i] * gy]
-            })
-        } else {
-            [0.0; 2]
-        };
+        // (Block steps account the impulse per kick instead; the corotating frame turns the
+        // momenta, and there the impulse means nothing and is not summed.)
+        self.external_force =
+            if G::PRESENT && !G::COROTATING && self.physics.timestepping == Timestepping::Global {
+                let p = &self.particles;
+                (0..p.len()).fold([0.0; 2], |[fx, fy], i| {
+                    let [gx, gy] = g.acceleration(p.x[i], p.y[i]);
+                    [fx + p.mass[i] * gx, fy + p.mass[i] * gy]
+                })
+            } else {
+                [0.0; 2]
+            };
     }
 
     fn forces_with<V: ArtificialViscosity, G: ExternalField>(
@@ -945,17 +956,17 @@ impl Simulation {
         viscosity: V,
         gravity: &G,
     ) -> crate::forces::ForceSummary {
+        let mut scratch = std::mem::take(&mut self.levels.force_scratch);
         let p = &self.particles;
-        let (x, y) = self.levels.seen_positions(&p.x, &p.y);
         let inp = ForceInputs {
-            x,
-            y,
+            x: &p.x,
+            y: &p.y,
             vx: &self.vx_pred,
             vy: &self.vy_pred,
             mass: &p.mass,
             h: &p.h,
             density: &p.density,
-            active: self.levels.active_mask(self.physics.timestepping),
+            active: self.levels.active_list(self.physics.timestepping),
             neighbour_step: self.levels.neighbour_step(self.physics.timestepping),
         };
         let out = ForceOutputs {
@@ -971,20 +982,38 @@ impl Simulation {
             courant: self.physics.courant,
             force_factor: self.physics.force_factor,
         };
-        match (self.physics.pressure, self.uniform_h) {
-            (true, true) => {
-                accelerations::<CubicSpline, V, G, true, true>(&inp, out, &self.cells, params)
-            }
-            (true, false) => {
-                accelerations::<CubicSpline, V, G, true, false>(&inp, out, &self.cells, params)
-            }
-            (false, true) => {
-                accelerations::<CubicSpline, V, G, false, true>(&inp, out, &self.cells, params)
-            }
-            (false, false) => {
-                accelerations::<CubicSpline, V, G, false, false>(&inp, out, &self.cells, params)
-            }
-        }
+        let summary = match (self.physics.pressure, self.uniform_h) {
+            (true, true) => accelerations::<CubicSpline, V, G, true, true>(
+                &inp,
+                out,
+                &self.cells,
+                params,
+                &mut scratch,
+            ),
+            (true, false) => accelerations::<CubicSpline, V, G, true, false>(
+                &inp,
+                out,
+                &self.cells,
+                params,
+                &mut scratch,
+            ),
+            (false, true) => accelerations::<CubicSpline, V, G, false, true>(
+                &inp,
+                out,
+                &self.cells,
+                params,
+                &mut scratch,
+            ),
+            (false, false) => accelerations::<CubicSpline, V, G, false, false>(
+                &inp,
+                out,
+                &self.cells,
+                params,
+                &mut scratch,
+            ),
+        };
+        self.levels.force_scratch = scratch;
+        summary
     }
 }
 

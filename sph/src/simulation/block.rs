@@ -18,9 +18,15 @@
 //! The stream's new particles enter at the event where they are born, are evaluated there and
 //! start on the level their own limit sets.
 //!
-//! The neighbour limiter acts when a particle chooses its next step; a sleeping particle is
-//! not woken early when a neighbour drops to a short level (the second half of Saitoh &
-//! Makino's prescription), so the mismatch can grow by the sleeper's remaining step.
+//! The neighbour limiter acts when a particle chooses its next step. Its second half is the
+//! waking of sleepers (Saitoh & Makino 2009, §2): when a particle opens a step of `s` ticks
+//! shorter than its last,
+//! every neighbour whose current step would run on for more than
+//! [`NEIGHBOUR_STEP_RATIO`]` · s` is cut short to close with that particle's step. Its
+//! opening half-kick `dt_b/2 · a_b` is corrected to the shortened step, so its kick–drift–kick
+//! cycle stays symmetric; at the close it is evaluated and chooses its next step afresh.
+//! The requests are gathered with an atomic minimum, so the result does not depend on the
+//! order the threads run in.
 //!
 //! The pair forces of an active particle and an inactive neighbour are applied at different
 //! times, so linear and angular momentum are no longer conserved to round-off; the drift is
@@ -28,12 +34,16 @@
 //!
 //! [`NEIGHBOUR_STEP_RATIO`]: crate::forces::NEIGHBOUR_STEP_RATIO
 
+use std::sync::atomic::{AtomicU64, Ordering};
+
 use rayon::prelude::*;
 use roche_scene::Timestepping;
 
 use super::{ExternalField, ExternalGravity, NoField, Simulation, StepReport};
 use super::{FilteredTide, Tide, WholeTide};
 use crate::error::NumericalFailure;
+use crate::forces::{NEIGHBOUR_STEP_RATIO, ParticleForce};
+use crate::kernel::{CubicSpline, Kernel};
 use crate::neighbours::permute;
 use crate::sinks::Fate;
 
@@ -44,7 +54,7 @@ const BLOCK_TICKS: u64 = 1 << TICK_BITS;
 const BLOCK_DEPTH: i32 = 8;
 
 /// Per-particle step levels of block time stepping (all empty with global steps).
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Default)]
 pub(super) struct Levels {
     /// Tick at which each particle's current step closes.
     end: Vec<u64>,
@@ -59,11 +69,20 @@ pub(super) struct Levels {
     now: u64,
     /// Particle-steps taken on each level so far (level `k`: `Δ / 2^k` of its block).
     steps_on_level: Vec<u64>,
-    /// Whether inactive neighbours are seen at their drifted (predicted) positions; off only
-    /// as a validation control, which then fills `stale_x`, `stale_y`.
-    predict_inactive: bool,
-    stale_x: Vec<f64>,
-    stale_y: Vec<f64>,
+    /// The earliest tick a neighbour asked each sleeper to close at (`u64::MAX`: none).
+    wake_at: Vec<AtomicU64>,
+    /// The active particles' indices, in increasing order.
+    active_list: Vec<u32>,
+    /// The active particles' densities and forces between their parallel pass and scatter.
+    pub(super) density_scratch: Vec<f64>,
+    pub(super) force_scratch: Vec<ParticleForce>,
+    /// Whether each particle has just opened a step shorter than its last (or its first).
+    shortened: Vec<bool>,
+    /// Whether the neighbour limiter and the waking of sleepers act (off only as a
+    /// validation control).
+    wake_sleepers: bool,
+    /// Sleepers woken so far.
+    woken: u64,
 }
 
 impl Levels {
@@ -77,9 +96,13 @@ impl Levels {
             scratch: Vec::with_capacity(n),
             now: 0,
             steps_on_level: vec![0; TICK_BITS as usize + 1],
-            predict_inactive: true,
-            stale_x: Vec::new(),
-            stale_y: Vec::new(),
+            wake_at: Vec::with_capacity(n),
+            active_list: (0..n as u32).collect(),
+            density_scratch: Vec::with_capacity(n),
+            force_scratch: Vec::with_capacity(n),
+            shortened: Vec::with_capacity(n),
+            wake_sleepers: true,
+            woken: 0,
         }
     }
 
@@ -87,8 +110,12 @@ impl Levels {
         (t == Timestepping::Block).then_some(&self.active[..])
     }
 
+    pub(super) fn active_list(&self, t: Timestepping) -> Option<&[u32]> {
+        (t == Timestepping::Block).then_some(&self.active_list[..])
+    }
+
     pub(super) fn neighbour_step(&self, t: Timestepping) -> Option<&[f64]> {
-        (t == Timestepping::Block).then_some(&self.step[..])
+        (t == Timestepping::Block && self.wake_sleepers).then_some(&self.step[..])
     }
 
     pub(super) fn capacity(&self, t: Timestepping) -> Option<usize> {
@@ -114,6 +141,16 @@ impl Levels {
             .reserve_exact(target.saturating_sub(self.step.len()));
         self.active
             .reserve_exact(target.saturating_sub(self.active.len()));
+        self.wake_at
+            .reserve_exact(target.saturating_sub(self.wake_at.len()));
+        self.shortened
+            .reserve_exact(target.saturating_sub(self.shortened.len()));
+        self.active_list
+            .reserve_exact(target.saturating_sub(self.active_list.len()));
+        self.density_scratch
+            .reserve_exact(target.saturating_sub(self.density_scratch.len()));
+        self.force_scratch
+            .reserve_exact(target.saturating_sub(self.force_scratch.len()));
     }
 
     /// Keeps the particles whose fate is [`Fate::Stays`], in order.
@@ -150,20 +187,6 @@ impl Levels {
         permute(&mut self.end, order, &mut self.scratch);
         permute(&mut self.ticks, order, &mut self.scratch);
         permute(&mut self.step, order, s);
-    }
-
-    /// The positions the density and force passes see: the particles' own, or with the
-    /// control on, the inactive ones' stale positions.
-    pub(super) fn seen_positions<'a>(
-        &'a self,
-        x: &'a [f64],
-        y: &'a [f64],
-    ) -> (&'a [f64], &'a [f64]) {
-        if self.predict_inactive || self.stale_x.len() != x.len() {
-            (x, y)
-        } else {
-            (&self.stale_x, &self.stale_y)
-        }
     }
 
     /// Particle-steps per level so far.
@@ -259,19 +282,9 @@ impl Simulation {
             let lv = &mut self.levels;
             lv.active.clear();
             lv.active.extend(lv.end.iter().map(|&e| e == next));
-            if !lv.predict_inactive {
-                // The control: inactive particles where their step began (undo the straight
-                // drift since; inertial frame only).
-                let p = &self.particles;
-                lv.stale_x.clear();
-                lv.stale_y.clear();
-                for i in 0..p.len() {
-                    let since_start = (next + lv.ticks[i] - lv.end[i]) as f64 * tick;
-                    let back = if lv.active[i] { 0.0 } else { since_start };
-                    lv.stale_x.push(p.x[i] - back * p.vx[i]);
-                    lv.stale_y.push(p.y[i] - back * p.vy[i]);
-                }
-            }
+            lv.active_list.clear();
+            lv.active_list
+                .extend((0..lv.active.len() as u32).filter(|&i| lv.active[i as usize]));
             self.update_density();
             {
                 // Velocities at t_new: the mid-step momentum advanced by the elapsed time.
@@ -296,18 +309,26 @@ impl Simulation {
                 // of its own length.
                 let cap = 1u64 << next.trailing_zeros();
                 let lv = &mut self.levels;
+                lv.shortened.clear();
+                lv.shortened.resize(lv.active.len(), false);
                 lv.ticks
                     .par_iter_mut()
                     .zip(lv.end.par_iter_mut())
                     .zip(lv.step.par_iter_mut())
+                    .zip(lv.shortened.par_iter_mut())
                     .zip(lv.active.par_iter().zip(self.dt_limit.par_iter()))
-                    .for_each(|(((ticks, end), step), (&active, &dt))| {
+                    .for_each(|((((ticks, end), step), shortened), (&active, &dt))| {
                         if active {
+                            let previous = *ticks;
                             *ticks = power_of_two_ticks(dt, tick, cap);
                             *end = next + *ticks;
                             *step = *ticks as f64 * tick;
+                            *shortened = previous == 0 || *ticks < previous;
                         }
                     });
+                if self.levels.wake_sleepers {
+                    self.wake_sleepers(next, tick);
+                }
                 self.half_kick_active(g, tick, false);
             }
             if let super::SmoothingLength::Variable { .. } = self.physics.smoothing {
@@ -327,9 +348,74 @@ impl Simulation {
         })
     }
 
+    /// Wakes the sleepers (Saitoh & Makino 2009): each particle that has just opened a step
+    /// of `s` ticks at tick `now`, shorter than its last (a particle whose step did not
+    /// shrink asked its neighbours when it opened that longer step), asks every neighbour within the pair's support whose step
+    /// closes after `now + NEIGHBOUR_STEP_RATIO · s` to close at `now + s` instead. A woken
+    /// particle's step, begun at `t_b`, is shortened to `now + s − t_b` ticks and its opening
+    /// half-kick is corrected to that length, `v_b ← v_b − (Δ_old − Δ_new)/2 · a_b`.
+    fn wake_sleepers(&mut self, now: u64, tick: f64) {
+        let n = self.particles.len();
+        let lv = &mut self.levels;
+        lv.wake_at.truncate(n);
+        while lv.wake_at.len() < n {
+            lv.wake_at.push(AtomicU64::new(u64::MAX));
+        }
+        let p = &self.particles;
+        let cells = &self.cells;
+        let (active, shortened) = (&lv.active, &lv.shortened);
+        let (ticks, end, wake_at) = (&lv.ticks, &lv.end, &lv.wake_at);
+        (0..n).into_par_iter().for_each(|a| {
+            if !(active[a] && shortened[a]) {
+                return;
+            }
+            let close = now + ticks[a];
+            let patience = (NEIGHBOUR_STEP_RATIO * ticks[a] as f64) as u64;
+            for range in cells.candidate_ranges(a) {
+                for b in range {
+                    if active[b] || end[b] <= now + patience {
+                        continue;
+                    }
+                    let s = CubicSpline::SUPPORT * p.h[a].max(p.h[b]);
+                    let (dx, dy) = (p.x[a] - p.x[b], p.y[a] - p.y[b]);
+                    if dx * dx + dy * dy < s * s {
+                        wake_at[b].fetch_min(close, Ordering::Relaxed);
+                    }
+                }
+            }
+        });
+        let p = &mut self.particles;
+        let (ax, ay) = (&self.ax, &self.ay);
+        let woken: u64 =
+            p.vx.par_iter_mut()
+                .zip(p.vy.par_iter_mut())
+                .zip(lv.ticks.par_iter_mut())
+                .zip(lv.end.par_iter_mut())
+                .zip(lv.step.par_iter_mut())
+                .zip(lv.wake_at.par_iter())
+                .enumerate()
+                .map(|(b, (((((vx, vy), ticks), end), step), wake))| {
+                    let close = wake.swap(u64::MAX, Ordering::Relaxed);
+                    if close >= *end {
+                        return 0;
+                    }
+                    let shortened = close - (*end - *ticks);
+                    let undo = 0.5 * (*ticks - shortened) as f64 * tick;
+                    *vx -= undo * ax[b];
+                    *vy -= undo * ay[b];
+                    *ticks = shortened;
+                    *end = close;
+                    *step = shortened as f64 * tick;
+                    1
+                })
+                .sum();
+        lv.woken += woken;
+    }
+
     /// Half-kicks the active particles by half their current step, `p ← p + dt_a/2 · a_a`
     /// (`closing`: the step that ends now, skipping the newborns, and counting it on its
-    /// level), and adds the external field's share to the impulse in working order.
+    /// level), and adds the external field's share to the impulse in working order (inertial
+    /// frames only, as with global steps).
     fn half_kick_active<G: ExternalField>(&mut self, g: &G, tick: f64, closing: bool) {
         let first_newborn = self.newborn_from;
         let p = &mut self.particles;
@@ -344,7 +430,7 @@ impl Simulation {
                     *vy += half * self.ay[i];
                 }
             });
-        if G::PRESENT {
+        if G::PRESENT && !G::COROTATING {
             let kicked = |i: usize| lv.active[i] && !(closing && p.id[i] >= first_newborn);
             for i in (0..p.len()).filter(|&i| kicked(i)) {
                 let half = 0.5 * lv.ticks[i] as f64 * tick;
@@ -364,17 +450,20 @@ impl Simulation {
         }
     }
 
-    /// A deliberately wrong block scheme, for the `block-timesteps` control: the active
-    /// particles see their inactive neighbours where those began their steps instead of at
-    /// their drifted positions (an `O(v dt)` error in the pair separation). Inertial frames
-    /// only.
-    pub fn disable_inactive_prediction(&mut self) {
-        self.levels.predict_inactive = false;
+    /// A block scheme without Saitoh & Makino's protection, for the `block-timesteps`
+    /// control: no neighbour limiter at a particle's step choice and no waking of sleepers.
+    pub fn disable_neighbour_limiter(&mut self) {
+        self.levels.wake_sleepers = false;
     }
 
     /// Particle-steps taken on each level `k` (step `Δ / 2^k` of its block) so far; empty
     /// with global steps.
     pub fn level_histogram(&self) -> &[u64] {
         self.levels.histogram()
+    }
+
+    /// Sleepers woken early so far (block steps; 0 with global steps).
+    pub fn woken(&self) -> u64 {
+        self.levels.woken
     }
 }
