@@ -12,8 +12,9 @@
 //! for an interface of length `W`. The upstream particles see no gradient and sit on long
 //! steps (`0.3 h / c`, in which the flow moves 6 h), while the shocked layer needs steps
 //! hundreds of times shorter. With Saitoh & Makino's (2009, ApJ 697, L99) neighbour limiter
-//! and waking, block steps dissipate what global steps do; the control switches both off
-//! and the sleepers run into the layer late.
+//! and waking, block steps dissipate what global steps do. Two controls: the limiter alone
+//! (a sleeper shortens its step only when its own step ends), and neither; in both the
+//! sleepers run into the layer late.
 //!
 //! The figures are the kinetic energy dissipated against the jump conditions (global steps)
 //! and against the global run (block steps and the control), and the linear-momentum drift
@@ -90,12 +91,22 @@ struct Outcome {
     woken: u64,
 }
 
-fn run(timestepping: Timestepping, protected: bool, t_end: f64) -> Result<Outcome, Failure> {
+/// How much of Saitoh & Makino's protection a block run has.
+#[derive(Clone, Copy, PartialEq)]
+enum Protection {
+    LimiterAndWaking,
+    LimiterOnly,
+    None,
+}
+
+fn run(timestepping: Timestepping, protection: Protection, t_end: f64) -> Result<Outcome, Failure> {
     let fail = |e: String| Failure::User(format!("validation problem block-shock: {e}"));
     let mut sim = Simulation::from_particles(slabs(), physics(timestepping))
         .map_err(|e| fail(e.to_string()))?;
-    if !protected {
-        sim.disable_neighbour_limiter();
+    match protection {
+        Protection::LimiterAndWaking => {}
+        Protection::LimiterOnly => sim.disable_waking(),
+        Protection::None => sim.disable_neighbour_limiter(),
     }
     let (e0, p0, _) = energy_and_momentum(sim.particles());
     sim.run_until(t_end).map_err(|e| fail(e.to_string()))?;
@@ -108,7 +119,7 @@ fn run(timestepping: Timestepping, protected: bool, t_end: f64) -> Result<Outcom
     })
 }
 
-/// `block-shock`: global steps, block steps and block steps without the limiter, at
+/// `block-shock`: global steps, block steps and the two controls, at
 /// `t = 0.01` (`--quick`: 0.005), when each slab has fed 20 (10) columns into the layer.
 pub fn figures(quick: bool) -> Result<Summary, Failure> {
     let t_end = if quick { 0.005 } else { 0.01 };
@@ -116,9 +127,10 @@ pub fn figures(quick: bool) -> Result<Summary, Failure> {
     let shock_speed = 0.5 * (-u + (u * u + 4.0 * c * c).sqrt());
     let width = ROWS as f64 * SPACING;
     let jump = (u + shock_speed) * u * u * width * t_end;
-    let global = run(Timestepping::Global, true, t_end)?;
-    let block = run(Timestepping::Block, true, t_end)?;
-    let control = run(Timestepping::Block, false, t_end)?;
+    let global = run(Timestepping::Global, Protection::LimiterAndWaking, t_end)?;
+    let block = run(Timestepping::Block, Protection::LimiterAndWaking, t_end)?;
+    let limiter_only = run(Timestepping::Block, Protection::LimiterOnly, t_end)?;
+    let control = run(Timestepping::Block, Protection::None, t_end)?;
     let mut out = Summary::new();
     out.push(
         "global.dissipation_over_jump",
@@ -134,6 +146,11 @@ pub fn figures(quick: bool) -> Result<Summary, Failure> {
     );
     for (label, o, about) in [
         ("block", &block, "block steps"),
+        (
+            "control_limiter_only",
+            &limiter_only,
+            "block steps with the limiter, without waking",
+        ),
         (
             "control",
             &control,

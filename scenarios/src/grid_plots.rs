@@ -1052,10 +1052,7 @@ pub(crate) fn binary_plots(
     };
     log_profiles(
         &alpha_path,
-        &format!(
-            "{}: window-averaged alpha, nu = alpha c^2/Omega_K{sparse}",
-            scene.name
-        ),
+        &format!("{}: mean alpha, nu = alpha c^2/Omega{sparse}", scene.name),
         "alpha",
         b.radius,
         &alphas,
@@ -1082,7 +1079,7 @@ pub(crate) fn binary_plots(
     let modes_path = dir.join("modes.png");
     log_profiles(
         &modes_path,
-        &format!("{}: window-averaged |c_m|/c_0{sparse}", scene.name),
+        &format!("{}: mean |c_m|/c_0{sparse}", scene.name),
         "A_m",
         b.radius,
         &profiles,

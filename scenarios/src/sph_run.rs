@@ -39,7 +39,8 @@ pub fn run_sph_scene(
 
     let meta = file_attributes(scene, "sph");
     let n_snap = scene.run.snapshots;
-    let open = sim.boundaries().stream.is_some() || sim.boundaries().sinks.any();
+    let boundaries = sim.boundaries();
+    let open = boundaries.stream.is_some() || boundaries.source.is_some() || boundaries.sinks.any();
     let mut series = Series {
         budget: open.then(BudgetSeries::default),
         ..Series::default()
@@ -198,7 +199,7 @@ fn binary_figures(
     grid_plots::binary_density_map(
         &path,
         &format!(
-            "{} at t = {:.4}: binned Sigma and {} particles",
+            "{}, t = {:.2}: binned Sigma, {} particles",
             scene.name,
             sim.time(),
             p.len()

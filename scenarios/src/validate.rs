@@ -985,14 +985,14 @@ const PROBLEMS: &[Problem] = &[
     },
     Problem {
         name: "block-shock",
-        about: "colliding isothermal slabs at Mach 20: global steps, block steps, block steps without Saitoh & Makino's limiter and waking",
+        about: "colliding isothermal slabs at Mach 20: global steps, block steps, block steps with Saitoh & Makino's limiter but no waking, and with neither",
         kind: Kind::Measured(crate::block_shock_validation::figures),
         targets: &[
             Target {
                 figure: "global.dissipation_over_jump",
                 pick: Pick::Value,
                 bound: Bound::Within(0.98, 1.02),
-                why: "the shocks dissipate Sigma1 (u + V_s) u^2 W t (isothermal jump conditions); 2 % covers the free edges' expansion (~c^2/u^2 of the flow) and one lattice column of 20",
+                why: "the shocks dissipate Sigma1 (u + V_s) u^2 W t (isothermal jump conditions, an infinite interface); 2 % holds the free edges (the layer's sideways outflow and the slab ends' rarefactions, ~c^2/u^2 = 0.25 % of the energy) and the shocks' start-up over the first few h",
             },
             Target {
                 figure: "global.momentum_drift",
@@ -1017,6 +1017,12 @@ const PROBLEMS: &[Problem] = &[
                 pick: Pick::Value,
                 bound: Bound::Within(0.99, 1.01),
                 why: "block steps dissipate what global steps do, within 1 %: the shock does not overrun the sleepers",
+            },
+            Target {
+                figure: "control_limiter_only.dissipation_over_global",
+                pick: Pick::Value,
+                bound: Bound::Outside(0.99, 1.01),
+                why: "control: the limiter alone (sleepers not woken) fails the agreement target",
             },
             Target {
                 figure: "control.dissipation_over_global",

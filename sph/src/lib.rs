@@ -32,6 +32,7 @@ mod particles;
 mod setup;
 mod simulation;
 mod sinks;
+mod source;
 mod stream;
 pub mod viscosity;
 
@@ -46,4 +47,5 @@ pub use simulation::{
     ViscosityForm,
 };
 pub use sinks::{RocheLobe, Sinks};
+pub use source::KeplerianSource;
 pub use stream::L1Stream;

@@ -19,6 +19,7 @@ use crate::neighbours::{CellList, permute};
 use crate::particles::Particles;
 use crate::setup::initial_particles;
 use crate::sinks::{Fate, RocheLobe, Sinks};
+use crate::source::KeplerianSource;
 use crate::stream::L1Stream;
 use crate::viscosity::{ArtificialViscosity, LinearNoSwitch, Monaghan, NoViscosity};
 
@@ -89,11 +90,13 @@ macro_rules! with_field {
 
 mod block;
 
-/// Where particles enter and leave: the L1 stream and the sinks.
+/// Where particles enter and leave: the L1 stream, the Keplerian source and the sinks.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct OpenBoundaries {
     /// The stream, if any.
     pub stream: Option<L1Stream>,
+    /// Mass added on Keplerian orbits, if any.
+    pub source: Option<KeplerianSource>,
     /// The sinks.
     pub sinks: Sinks,
 }
@@ -126,8 +129,9 @@ impl OpenBoundaries {
                     (None, Some(n)) => mdot * scene.run.t_end / n as f64,
                     (None, None) => {
                         return Err(SetupError {
-                            message: "an SPH [stream] needs stream.particle_mass or                                       stream.particles"
-                                .into(),
+                            message:
+                                "an SPH [stream] needs stream.particle_mass or stream.particles"
+                                    .into(),
                         });
                     }
                 };
@@ -147,7 +151,28 @@ impl OpenBoundaries {
             }
             _ => None,
         };
-        Ok(Self { stream, sinks })
+        let source = scene.source.as_ref().map(|src| {
+            let gm = binary.as_ref().map_or(
+                match scene.gravity {
+                    Gravity::PointMass { gm } => gm,
+                    _ => 1.0,
+                },
+                Binary::m1,
+            );
+            KeplerianSource {
+                mdot: src.mdot,
+                particle_mass: src.particle_mass(scene.run.t_end),
+                radius: src.radius,
+                half_width: src.half_width,
+                gm,
+                h: sph.h,
+            }
+        });
+        Ok(Self {
+            stream,
+            source,
+            sinks,
+        })
     }
 }
 
@@ -315,6 +340,8 @@ pub struct Simulation {
     dt_limit: Vec<f64>,
     /// Block steps (empty with global steps).
     levels: block::Levels,
+    /// Particles born so far from the stream and from the Keplerian source.
+    born: [u64; 2],
 }
 
 impl Simulation {
@@ -354,7 +381,7 @@ impl Simulation {
         physics: Physics,
         boundaries: OpenBoundaries,
     ) -> Result<Self, SetupError> {
-        if particles.is_empty() && boundaries.stream.is_none() {
+        if particles.is_empty() && boundaries.stream.is_none() && boundaries.source.is_none() {
             return Err(SetupError {
                 message: "no particles to simulate".into(),
             });
@@ -394,6 +421,7 @@ impl Simulation {
                 Timestepping::Global => block::Levels::default(),
                 Timestepping::Block => block::Levels::synchronised(n),
             },
+            born: [0; 2],
         };
         let h0 = sim
             .particles
@@ -401,10 +429,12 @@ impl Simulation {
             .first()
             .copied()
             .or(sim.boundaries.stream.map(|s| s.h))
+            .or(sim.boundaries.source.map(|s| s.h))
             .unwrap_or(0.0);
         sim.uniform_h = sim.physics.smoothing == SmoothingLength::Fixed
             && sim.particles.h.iter().all(|&h| h == h0)
-            && sim.boundaries.stream.is_none_or(|s| s.h == h0);
+            && sim.boundaries.stream.is_none_or(|s| s.h == h0)
+            && sim.boundaries.source.is_none_or(|s| s.h == h0);
         sim.sort_into_cells();
         sim.update_density();
         if let SmoothingLength::Variable { .. } = sim.physics.smoothing {
@@ -629,9 +659,7 @@ impl Simulation {
             self.remove_sunk();
         }
         self.newborn_from = self.particles.len() as u32;
-        if let Some(stream) = self.boundaries.stream {
-            self.inject(&stream, self.time + dt);
-        }
+        self.inject(self.time + dt);
         let n = self.particles.len();
         for v in [
             &mut self.vx_pred,
@@ -797,24 +825,35 @@ impl Simulation {
         }
     }
 
-    /// Appends the stream's particles due by `t_new` (zero acceleration: the force pass of
-    /// this step gives them theirs).
-    fn inject(&mut self, stream: &L1Stream, t_new: f64) {
-        let due = stream.due(t_new);
-        let coming = due.saturating_sub(self.budget.injected_particles) as usize;
+    /// Appends the stream's and the source's particles due by `t_new` (zero acceleration:
+    /// the force pass of this step gives them theirs), the stream's first.
+    pub(super) fn inject(&mut self, t_new: f64) {
+        let (stream, source) = (self.boundaries.stream, self.boundaries.source);
+        let due = [
+            stream.map_or(0, |st| st.due(t_new)),
+            source.map_or(0, |src| src.due(t_new)),
+        ];
+        let coming = due[0].saturating_sub(self.born[0]) + due[1].saturating_sub(self.born[1]);
         if coming == 0 {
             return;
         }
-        self.reserve(self.particles.len() + coming);
-        let p = &mut self.particles;
-        while self.budget.injected_particles < due {
-            let [x, y, px, py] = stream.particle(self.budget.injected_particles);
-            p.push(x, y, px, py, stream.particle_mass, stream.h);
-            self.ax.push(0.0);
-            self.ay.push(0.0);
-            self.levels.push_newborn();
-            self.budget.injected.add(stream.particle_mass);
-            self.budget.injected_particles += 1;
+        self.reserve(self.particles.len() + coming as usize);
+        for k in 0..2 {
+            while self.born[k] < due[k] {
+                let (state, mass, h) = match (k, stream, source) {
+                    (0, Some(st), _) => (st.particle(self.born[0]), st.particle_mass, st.h),
+                    (_, _, Some(src)) => (src.particle(self.born[1]), src.particle_mass, src.h),
+                    _ => unreachable!("particles are due only from a present stream or source"),
+                };
+                let [x, y, px, py] = state;
+                self.particles.push(x, y, px, py, mass, h);
+                self.ax.push(0.0);
+                self.ay.push(0.0);
+                self.levels.push_newborn();
+                self.budget.injected.add(mass);
+                self.budget.injected_particles += 1;
+                self.born[k] += 1;
+            }
         }
     }
 
@@ -918,14 +957,21 @@ impl Simulation {
             ViscosityForm::None => self.forces_with(NoViscosity, g),
         };
         self.dt_next = summary.dt;
-        if let Some(stream) = self.boundaries.stream {
-            // The next particle is born at the injection point: its force limit bounds the
-            // step (and sets it while the lobe is still empty).
-            let [x, y, ..] = stream.particle(self.budget.injected_particles);
+        // The next particles are born at the injection points: their force limits bound the
+        // step (and set it while the lobe is still empty).
+        let births = [
+            self.boundaries
+                .stream
+                .map(|st| (st.particle(self.born[0]), st.h)),
+            self.boundaries
+                .source
+                .map(|src| (src.particle(self.born[1]), src.h)),
+        ];
+        for ([x, y, ..], h) in births.into_iter().flatten() {
             let [gx, gy] = g.acceleration(x, y);
             self.dt_next = self
                 .dt_next
-                .min(self.physics.force_factor * (stream.h / gx.hypot(gy)).sqrt());
+                .min(self.physics.force_factor * (h / gx.hypot(gy)).sqrt());
         }
         self.neighbours = summary.neighbours;
         // Fixed-order sum over particle ids: independent of threads and of the cell order.

@@ -142,6 +142,7 @@ fn stream_fed(mdot: f64) -> Simulation {
     };
     let boundaries = OpenBoundaries {
         stream: Some(L1Stream::new(&b, mdot, 1e-6, 0.05, 0.005, 0.01, 0.005)),
+        source: None,
         sinks: Sinks {
             accretion_radius: Some(0.12),
             outer_radius: None,

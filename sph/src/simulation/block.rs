@@ -78,8 +78,9 @@ pub(super) struct Levels {
     pub(super) force_scratch: Vec<ParticleForce>,
     /// Whether each particle has just opened a step shorter than its last (or its first).
     shortened: Vec<bool>,
-    /// Whether the neighbour limiter and the waking of sleepers act (off only as a
-    /// validation control).
+    /// Whether the neighbour limiter acts, and whether sleepers are woken (each off only as
+    /// a validation control).
+    limit_by_neighbours: bool,
     wake_sleepers: bool,
     /// Sleepers woken so far.
     woken: u64,
@@ -101,6 +102,7 @@ impl Levels {
             density_scratch: Vec::with_capacity(n),
             force_scratch: Vec::with_capacity(n),
             shortened: Vec::with_capacity(n),
+            limit_by_neighbours: true,
             wake_sleepers: true,
             woken: 0,
         }
@@ -115,7 +117,7 @@ impl Levels {
     }
 
     pub(super) fn neighbour_step(&self, t: Timestepping) -> Option<&[f64]> {
-        (t == Timestepping::Block && self.wake_sleepers).then_some(&self.step[..])
+        (t == Timestepping::Block && self.limit_by_neighbours).then_some(&self.step[..])
     }
 
     pub(super) fn capacity(&self, t: Timestepping) -> Option<usize> {
@@ -266,9 +268,7 @@ impl Simulation {
             }
             self.newborn_from = self.particles.len() as u32;
             self.levels.now = next;
-            if let Some(stream) = self.boundaries.stream {
-                self.inject(&stream, t_new);
-            }
+            self.inject(t_new);
             let n = self.particles.len();
             for v in [
                 &mut self.vx_pred,
@@ -450,9 +450,16 @@ impl Simulation {
         }
     }
 
-    /// A block scheme without Saitoh & Makino's protection, for the `block-timesteps`
-    /// control: no neighbour limiter at a particle's step choice and no waking of sleepers.
+    /// A block scheme with only half of Saitoh & Makino's protection, for the `block-shock`
+    /// control: the neighbour limiter at each particle's own step choice, no waking.
+    pub fn disable_waking(&mut self) {
+        self.levels.wake_sleepers = false;
+    }
+
+    /// A block scheme without Saitoh & Makino's protection, for the `block-shock` control:
+    /// no neighbour limiter at a particle's step choice and no waking of sleepers.
     pub fn disable_neighbour_limiter(&mut self) {
+        self.levels.limit_by_neighbours = false;
         self.levels.wake_sleepers = false;
     }
 

@@ -32,6 +32,9 @@ pub struct Scene {
     /// Gas injected through the inner Lagrangian point (`[stream]`; binary scenes).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stream: Option<Stream>,
+    /// Mass added on circular Keplerian orbits about the central star (`[source]`; SPH).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub source: Option<Source>,
     /// Run length and snapshot cadence.
     pub run: Run,
     /// The time-averaged disk diagnostics of a binary run (`[diagnostics]`, optional).
@@ -114,6 +117,36 @@ pub struct Stream {
     /// (in (0, 0.1]; SPH; default 0.01).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub offset: Option<f64>,
+}
+
+/// Mass added on circular Keplerian orbits in an annulus about the central star (SPH): the
+/// inner-disk feeding of Murray (1996, MNRAS 279, 402), run (ii).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Source {
+    /// Mass rate `Ṁ` (> 0), mass per time.
+    pub mdot: f64,
+    /// Radius of the annulus's centre (> 0; inside the primary's Roche lobe in a binary).
+    pub radius: f64,
+    /// Half-width of the annulus (in [0, radius); default 0: one circle).
+    #[serde(default)]
+    pub half_width: f64,
+    /// Mass of each particle (> 0). Give this or `particles`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub particle_mass: Option<f64>,
+    /// Particles to add over `run.t_end` (in [1, 10⁸]): sets the particle mass
+    /// `mdot · t_end / particles`. Give this or `particle_mass`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub particles: Option<usize>,
+}
+
+impl Source {
+    /// The particle mass: `particle_mass`, or `mdot · t_end / particles` (a validated scene
+    /// has one of them).
+    pub fn particle_mass(&self, t_end: f64) -> f64 {
+        self.particle_mass
+            .unwrap_or_else(|| self.mdot * t_end / self.particles.unwrap_or(1) as f64)
+    }
 }
 
 impl Stream {

@@ -92,6 +92,7 @@ impl Scene {
         }
         self.check_disk(&mut c);
         self.check_stream(&mut c);
+        self.check_source(&mut c);
         self.check_eos(&mut c);
         self.check_viscosity(&mut c);
 
@@ -268,6 +269,58 @@ impl Scene {
         );
     }
 
+    /// The Keplerian source: SPH only, `mdot`, an annulus inside the primary's lobe, one of
+    /// `particle_mass` / `particles`.
+    fn check_source(&self, c: &mut Checker) {
+        let Some(source) = &self.source else {
+            return;
+        };
+        c.require(
+            self.sph.is_some(),
+            "source",
+            "[source]",
+            "an SPH scene (an [sph] section): the grid has no Keplerian source",
+        );
+        c.positive("source.mdot", source.mdot);
+        let outer = match self.gravity {
+            Gravity::Binary { q, .. } => roche_potential::Binary::new(q).map_or(1.0, |b| b.l1()),
+            _ => f64::INFINITY,
+        };
+        c.within(
+            "source.radius",
+            source.radius,
+            0.0,
+            false,
+            outer,
+            &format!("in (0, {outer:.4}] (the primary's L1 distance in a binary)"),
+        );
+        c.require(
+            source.half_width.is_finite()
+                && source.half_width >= 0.0
+                && source.half_width < source.radius
+                && source.radius + source.half_width <= outer,
+            "source.half_width",
+            &source.half_width.to_string(),
+            "in [0, source.radius), with source.radius + source.half_width inside L1",
+        );
+        match (source.particle_mass, source.particles) {
+            (Some(m), None) => c.positive("source.particle_mass", m),
+            (None, Some(n)) => c.within_usize("source.particles", n, 1, 100_000_000),
+            (Some(m), Some(_)) => c.require(
+                false,
+                "source.particle_mass",
+                &m.to_string(),
+                "either source.particle_mass or source.particles, not both",
+            ),
+            (None, None) => c.require(
+                false,
+                "source.particle_mass",
+                "(absent)",
+                "a number > 0, or source.particles (particles over run.t_end) to set it from source.mdot",
+            ),
+        }
+    }
+
     /// The SPH stream: `mdot`, one of `particle_mass` / `particles`, `spread`, `offset`.
     fn check_sph_stream(&self, stream: &crate::schema::Stream, c: &mut Checker) {
         match stream.mdot {
@@ -393,10 +446,10 @@ impl Scene {
                 );
             }
             Disk::Empty {} => c.require(
-                self.stream.is_some(),
+                self.stream.is_some() || self.source.is_some(),
                 "disk.profile",
                 "\"empty\"",
-                "a profile with gas, unless a [stream] feeds the run (an empty disk needs mass injection)",
+                "a profile with gas, unless a [stream] or [source] feeds the run (an empty disk needs mass injection)",
             ),
             Disk::Snapshot { ref file } => {
                 c.require(
