@@ -655,20 +655,7 @@ impl Simulation {
             kick(&mut p.vx, &mut p.vy, &self.ax, &self.ay, half);
         }
         self.drift::<G>(dt);
-        if self.boundaries.sinks.any() {
-            self.remove_sunk();
-        }
-        self.newborn_from = self.particles.len() as u32;
-        self.inject(self.time + dt);
-        let n = self.particles.len();
-        for v in [
-            &mut self.vx_pred,
-            &mut self.vy_pred,
-            &mut self.heating,
-            &mut self.dt_limit,
-        ] {
-            v.resize(n, 0.0);
-        }
+        self.exchange_particles(self.time + dt);
         self.sort_into_cells();
         self.update_density();
         {
@@ -686,7 +673,7 @@ impl Simulation {
         self.evaluate_forces(g);
         {
             let p = &mut self.particles;
-            if (self.newborn_from as usize) < n {
+            if (self.newborn_from as usize) < p.len() {
                 let first = self.newborn_from;
                 p.vx.par_iter_mut()
                     .zip(p.vy.par_iter_mut())
@@ -825,9 +812,29 @@ impl Simulation {
         }
     }
 
+    /// At time `t_new`, after the drift: removes the particles the sinks take, appends those
+    /// the stream and the source give (marking the first newborn) and sizes the per-particle
+    /// work arrays to the new count.
+    pub(super) fn exchange_particles(&mut self, t_new: f64) {
+        if self.boundaries.sinks.any() {
+            self.remove_sunk();
+        }
+        self.newborn_from = self.particles.len() as u32;
+        self.inject(t_new);
+        let n = self.particles.len();
+        for v in [
+            &mut self.vx_pred,
+            &mut self.vy_pred,
+            &mut self.heating,
+            &mut self.dt_limit,
+        ] {
+            v.resize(n, 0.0);
+        }
+    }
+
     /// Appends the stream's and the source's particles due by `t_new` (zero acceleration:
     /// the force pass of this step gives them theirs), the stream's first.
-    pub(super) fn inject(&mut self, t_new: f64) {
+    fn inject(&mut self, t_new: f64) {
         let (stream, source) = (self.boundaries.stream, self.boundaries.source);
         let due = [
             stream.map_or(0, |st| st.due(t_new)),

@@ -12,6 +12,8 @@
 
 use std::f64::consts::TAU;
 
+use crate::stream::{births_due, r2_point};
+
 /// The source of a run (see the module documentation).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct KeplerianSource {
@@ -32,16 +34,12 @@ pub struct KeplerianSource {
 impl KeplerianSource {
     /// Particles due by time `t`: `⌊Ṁ t / m⌋`.
     pub(crate) fn due(&self, t: f64) -> u64 {
-        (self.mdot * t / self.particle_mass).floor() as u64
+        births_due(self.mdot, self.particle_mass, t)
     }
 
     /// Position and canonical momentum `[x, y, p_x, p_y]` of particle `k`.
     pub fn particle(&self, k: u64) -> [f64; 4] {
-        // R2 sequence: α = (1/g, 1/g²), g the plastic number.
-        const G: f64 = 1.324_717_957_244_746;
-        let kf = k as f64;
-        let u1 = (0.5 + kf / G).fract();
-        let u2 = (0.5 + kf / (G * G)).fract();
+        let [u1, u2] = r2_point(k);
         let r = self.radius + self.half_width * (2.0 * u1 - 1.0);
         let (s, c) = (TAU * u2).sin_cos();
         let v = (self.gm / r).sqrt();

@@ -68,16 +68,12 @@ impl L1Stream {
 
     /// Particles due by time `t`: `⌊Ṁ t / m⌋`.
     pub(crate) fn due(&self, t: f64) -> u64 {
-        (self.mdot * t / self.particle_mass).floor() as u64
+        births_due(self.mdot, self.particle_mass, t)
     }
 
     /// Position and canonical momentum `[x, y, p_x, p_y]` of particle `k`.
     pub fn particle(&self, k: u64) -> [f64; 4] {
-        // R2 sequence: α = (1/g, 1/g²), g the plastic number.
-        const G: f64 = 1.324_717_957_244_746;
-        let kf = k as f64;
-        let u1 = (0.5 + kf / G).fract();
-        let u2 = (0.5 + kf / (G * G)).fract();
+        let [u1, u2] = r2_point(k);
         let eta =
             self.spread * (-2.0 * (1.0 - u1).ln()).sqrt() * (std::f64::consts::TAU * u2).cos();
         let (x, y) = (self.origin[0], self.origin[1] + eta);
@@ -87,6 +83,19 @@ impl L1Stream {
         );
         [x, y, vx - y, vy + x]
     }
+}
+
+/// Particles due by time `t` at the mass rate `mdot` in particles of mass `m`: `⌊Ṁ t / m⌋`.
+pub(crate) fn births_due(mdot: f64, m: f64, t: f64) -> u64 {
+    (mdot * t / m).floor() as u64
+}
+
+/// Point `k` of the two-dimensional R2 low-discrepancy sequence in `[0, 1)²` (Roberts 2018):
+/// `(½ + k/g, ½ + k/g²) mod 1`, `g` the plastic number.
+pub(crate) fn r2_point(k: u64) -> [f64; 2] {
+    const G: f64 = 1.324_717_957_244_746;
+    let kf = k as f64;
+    [(0.5 + kf / G).fract(), (0.5 + kf / (G * G)).fract()]
 }
 
 #[cfg(test)]

@@ -15,13 +15,15 @@
 //! inactive neighbours are at their predicted positions; their velocities are predicted to
 //! the current time from the mid-step momentum, `v_b + (t − t_mid,b) a_b`. Density, forces
 //! and the limits are evaluated on the active particles only; the inactive ones keep theirs.
-//! The stream's new particles enter at the event where they are born, are evaluated there and
-//! start on the level their own limit sets.
+//! The stream's and the source's new particles enter at the event where they are born, are
+//! evaluated there and start on the level their own limit sets. The active particles of an
+//! event are gathered into a list, and the density and force passes split that list across
+//! the threads, so an event of a short level with few active particles still runs in
+//! parallel.
 //!
 //! The neighbour limiter acts when a particle chooses its next step. Its second half is the
 //! waking of sleepers (Saitoh & Makino 2009, §2): when a particle opens a step of `s` ticks
-//! shorter than its last,
-//! every neighbour whose current step would run on for more than
+//! shorter than its last, every neighbour whose current step would run on for more than
 //! [`NEIGHBOUR_STEP_RATIO`]` · s` is cut short to close with that particle's step. Its
 //! opening half-kick `dt_b/2 · a_b` is corrected to the shortened step, so its kick–drift–kick
 //! cycle stays symmetric; at the close it is evaluated and chooses its next step afresh.
@@ -30,7 +32,8 @@
 //!
 //! The pair forces of an active particle and an inactive neighbour are applied at different
 //! times, so linear and angular momentum are no longer conserved to round-off; the drift is
-//! measured (the `block-timesteps` validation problem).
+//! measured (the `block-timesteps` validation problem), and the shock test of the limiter and
+//! the waking is `block-shock`.
 //!
 //! [`NEIGHBOUR_STEP_RATIO`]: crate::forces::NEIGHBOUR_STEP_RATIO
 
@@ -263,21 +266,8 @@ impl Simulation {
             let t_start = self.time;
             self.drift::<G>((next - now) as f64 * tick);
             let t_new = t0 + next as f64 * tick;
-            if self.boundaries.sinks.any() {
-                self.remove_sunk();
-            }
-            self.newborn_from = self.particles.len() as u32;
             self.levels.now = next;
-            self.inject(t_new);
-            let n = self.particles.len();
-            for v in [
-                &mut self.vx_pred,
-                &mut self.vy_pred,
-                &mut self.heating,
-                &mut self.dt_limit,
-            ] {
-                v.resize(n, 0.0);
-            }
+            self.exchange_particles(t_new);
             self.sort_into_cells();
             let lv = &mut self.levels;
             lv.active.clear();
