@@ -130,6 +130,20 @@ fn an_sph_stream_without_its_rate_is_refused_with_the_reason() {
 }
 
 #[test]
+fn a_keplerian_source_outside_the_lobe_is_refused_with_the_range() {
+    let binary = GOOD.replace("kind = \"point-mass\"", "kind = \"binary\"\nq = 0.2");
+    assert_rejected(
+        &format!("{binary}\n[source]\nmdot = 1e-4\nradius = 0.9\nhalf_width = 0.02\n"),
+        &[],
+        &[
+            "`source.radius` = 0.9",
+            "the primary's L1 distance",
+            "`source.particle_mass` = (absent)",
+        ],
+    );
+}
+
+#[test]
 fn syntax_error_names_the_file_and_line() {
     assert_rejected(&GOOD.replace("[run]", "[run"), &[], &["scene.toml", "line"]);
 }

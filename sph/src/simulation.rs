@@ -745,11 +745,22 @@ impl Simulation {
         let n = p.len();
         self.fates.clear();
         self.fates.resize(n, Fate::Stays);
-        self.fates
+        // With block steps only the particles whose steps close now are tested (a sleeper
+        // that crossed a sink is removed when its step closes, as in PHANTOM).
+        let closing = self.levels.closing_now(self.physics.timestepping);
+        let removed: usize = self
+            .fates
             .par_iter_mut()
             .zip(p.x.par_iter().zip(p.y.par_iter()))
-            .for_each(|(f, (&x, &y))| *f = sinks.fate(x, y));
-        if self.fates.iter().all(|&f| f == Fate::Stays) {
+            .enumerate()
+            .map(|(i, (f, (&x, &y)))| {
+                if closing.is_none_or(|(end, now)| end[i] == now) {
+                    *f = sinks.fate(x, y);
+                }
+                usize::from(*f != Fate::Stays)
+            })
+            .sum();
+        if removed == 0 {
             return;
         }
         // Budget in working order (deterministic); mark removed ids in `scratch_id`.
@@ -845,8 +856,8 @@ impl Simulation {
             return;
         }
         self.reserve(self.particles.len() + coming as usize);
-        for k in 0..2 {
-            while self.born[k] < due[k] {
+        for (k, due) in due.into_iter().enumerate() {
+            while self.born[k] < due {
                 let (state, mass, h) = match (k, stream, source) {
                     (0, Some(st), _) => (st.particle(self.born[0]), st.particle_mass, st.h),
                     (_, _, Some(src)) => (src.particle(self.born[1]), src.particle_mass, src.h),
@@ -873,8 +884,19 @@ impl Simulation {
                 && p.vy[i].is_finite()
                 && p.density[i] > 0.0)
         };
-        if (0..p.len()).into_par_iter().any(bad) {
-            let i = (0..p.len()).find(|&i| bad(i)).unwrap_or(0);
+        // With block steps only the particles evaluated at this event have changed.
+        let found = match self.levels.active_list(self.physics.timestepping) {
+            Some(list) => list
+                .par_iter()
+                .any(|&i| bad(i as usize))
+                .then(|| list.iter().map(|&i| i as usize).find(|&i| bad(i))),
+            None => (0..p.len())
+                .into_par_iter()
+                .any(bad)
+                .then(|| (0..p.len()).find(|&i| bad(i))),
+        };
+        if let Some(found) = found {
+            let i = found.unwrap_or(0);
             return Err(NumericalFailure {
                 time: t_start,
                 step: self.steps,

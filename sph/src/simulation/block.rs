@@ -115,6 +115,11 @@ impl Levels {
         (t == Timestepping::Block).then_some(&self.active[..])
     }
 
+    /// Each particle's closing tick and the current event's (block steps only).
+    pub(super) fn closing_now(&self, t: Timestepping) -> Option<(&[u64], u64)> {
+        (t == Timestepping::Block).then_some((&self.end[..], self.now))
+    }
+
     pub(super) fn active_list(&self, t: Timestepping) -> Option<&[u32]> {
         (t == Timestepping::Block).then_some(&self.active_list[..])
     }
