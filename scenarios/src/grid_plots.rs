@@ -1013,7 +1013,11 @@ pub(crate) fn binary_plots(
         marks.push(("disk radius", r));
     }
     let alpha_path = dir.join("alpha.png");
-    let floor = b.mode_noise_floor;
+    // Rings drawn: those of 100 particles or more, or every ring when none has that many
+    // (a young or small particle disk: all noise, and the title says so).
+    let floor = b
+        .mode_noise_floor
+        .filter(|f| f.iter().any(|&v| v <= DRAWN_NOISE_FLOOR));
     let (reynolds, mass_flux, angular_momentum) = (
         drawn(b.alpha_reynolds, floor),
         drawn(b.alpha_mass_flux, floor),
@@ -1042,13 +1046,16 @@ pub(crate) fn binary_plots(
     if let (Some(values), Some(label)) = (&transient, &transient_label) {
         alphas.push(Profile { label, values });
     }
-    let sparse = if floor.is_some() {
-        format!(
-            " (rings of < {:.0} particles not drawn)",
+    let sparse = match (b.mode_noise_floor, floor) {
+        (_, Some(_)) => format!(
+            " (rings < {:.0} particles left out)",
             DRAWN_NOISE_FLOOR.powi(-2)
-        )
-    } else {
-        String::new()
+        ),
+        (Some(_), None) => format!(
+            " (every ring < {:.0} particles)",
+            DRAWN_NOISE_FLOOR.powi(-2)
+        ),
+        (None, None) => String::new(),
     };
     log_profiles(
         &alpha_path,
@@ -1069,7 +1076,7 @@ pub(crate) fn binary_plots(
         .zip(&amplitudes)
         .map(|(label, values)| Profile { label, values })
         .collect();
-    let floor_drawn = floor.map(|f| drawn(f, floor));
+    let floor_drawn = b.mode_noise_floor.map(|f| drawn(f, floor));
     if let Some(values) = &floor_drawn {
         profiles.push(Profile {
             label: "shot-noise floor of one state, N_eff^-1/2",

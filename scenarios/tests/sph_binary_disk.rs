@@ -42,6 +42,7 @@ const SPH_ONLY: &[&str] = &[
     "binned_particles_annulus",
     "mode_noise_floor_ring_rms",
     "mode_noise_floor_annulus_rms",
+    "mode_noise_floor_profile",
 ];
 
 /// The PNGs of a binary-disk run, drawn by the same code for both solvers.
