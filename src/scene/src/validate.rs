@@ -303,22 +303,7 @@ impl Scene {
             &source.half_width.to_string(),
             "in [0, source.radius), with source.radius + source.half_width inside L1",
         );
-        match (source.particle_mass, source.particles) {
-            (Some(m), None) => c.positive("source.particle_mass", m),
-            (None, Some(n)) => c.within_usize("source.particles", n, 1, 100_000_000),
-            (Some(m), Some(_)) => c.require(
-                false,
-                "source.particle_mass",
-                &m.to_string(),
-                "either source.particle_mass or source.particles, not both",
-            ),
-            (None, None) => c.require(
-                false,
-                "source.particle_mass",
-                "(absent)",
-                "a number > 0, or source.particles (particles over run.t_end) to set it from source.mdot",
-            ),
-        }
+        c.particle_mass("source", source.particle_mass, source.particles);
     }
 
     /// The SPH stream: `mdot`, one of `particle_mass` / `particles`, `spread`, `offset`.
@@ -332,22 +317,7 @@ impl Scene {
                 "a number > 0: the mass transfer rate of the SPH stream (mass per time)",
             ),
         }
-        match (stream.particle_mass, stream.particles) {
-            (Some(m), None) => c.positive("stream.particle_mass", m),
-            (None, Some(n)) => c.within_usize("stream.particles", n, 1, 100_000_000),
-            (Some(m), Some(_)) => c.require(
-                false,
-                "stream.particle_mass",
-                &m.to_string(),
-                "either stream.particle_mass or stream.particles, not both",
-            ),
-            (None, None) => c.require(
-                false,
-                "stream.particle_mass",
-                "(absent)",
-                "a number > 0, or stream.particles (particles over run.t_end) to set it from stream.mdot",
-            ),
-        }
+        c.particle_mass("stream", stream.particle_mass, stream.particles);
         if let Some(w) = stream.spread {
             c.within("stream.spread", w, 0.0, true, 0.1, "in [0, 0.1]");
         }
@@ -1036,6 +1006,33 @@ impl Checker {
             &v.to_string(),
             &format!("a number {range}"),
         );
+    }
+
+    /// `<section>.particle_mass` or `<section>.particles` (one of the two) of a particle
+    /// source.
+    fn particle_mass(&mut self, section: &str, mass: Option<f64>, count: Option<usize>) {
+        let key = format!("{section}.particle_mass");
+        match (mass, count) {
+            (Some(m), None) => self.positive(&key, m),
+            (None, Some(n)) => {
+                self.within_usize(&format!("{section}.particles"), n, 1, 100_000_000);
+            }
+            (Some(m), Some(_)) => self.require(
+                false,
+                &key,
+                &m.to_string(),
+                &format!("either {section}.particle_mass or {section}.particles, not both"),
+            ),
+            (None, None) => self.require(
+                false,
+                &key,
+                "(absent)",
+                &format!(
+                    "a number > 0, or {section}.particles (particles over run.t_end) to set it \
+                     from {section}.mdot"
+                ),
+            ),
+        }
     }
 
     fn within_usize(&mut self, key: &str, v: usize, lo: usize, hi: usize) {
