@@ -25,7 +25,7 @@ fn density_of<K: Kernel>(
     let (xa, ya, ha) = (x[a], y[a], h[a]);
     let s2 = (K::SUPPORT * ha) * (K::SUPPORT * ha);
     let mut sum = 0.0;
-    for range in cells.candidate_ranges(a) {
+    for range in cells.candidate_ranges_within(a, xa, ya, K::SUPPORT * ha) {
         for b in range {
             let dx = xa - x[b];
             let dy = ya - y[b];

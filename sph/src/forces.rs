@@ -119,9 +119,15 @@ fn particle_force<
     let mut count = 0u64;
     let mut dt_neighbour = f64::INFINITY;
     // Uniform h: one support for all. Otherwise the larger of the pair's supports; the
-    // cell list is built for the largest h, so it covers every pair.
+    // cell list is built for the largest h, so it covers every pair, and each particle searches
+    // only as far as the largest support among its candidate cells.
     let s_a = K::SUPPORT * ha;
-    for range in cells.candidate_ranges(a) {
+    let reach = if UNIFORM_H {
+        s_a
+    } else {
+        s_a.max(cells.neighbour_reach(a, K::SUPPORT))
+    };
+    for range in cells.candidate_ranges_within(a, xa, ya, reach) {
         for b in range {
             let dx = xa - inp.x[b];
             let dy = ya - inp.y[b];

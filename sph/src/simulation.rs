@@ -921,9 +921,8 @@ impl Simulation {
 
     /// Rebuilds the cell list and puts every particle array in cell order.
     fn sort_into_cells(&mut self) {
-        let h_max = self.particles.h.iter().fold(0.0f64, |m, &h| m.max(h));
         let p = &mut self.particles;
-        self.cells.build(&p.x, &p.y, CubicSpline::SUPPORT * h_max);
+        self.cells.build(&p.x, &p.y, &p.h, CubicSpline::SUPPORT);
         let order = self.cells.order();
         let s = &mut self.scratch;
         for v in [

@@ -1,7 +1,9 @@
 //! Individual (block) time steps.
 //!
-//! A block of length `Δ` is cut into `2^40` ticks; particle `a` steps on level `k_a`, with
-//! step `dt_k = Δ / 2^k` (a power-of-two number of ticks), the longest power of two within its
+//! A block of length `Δ = 2^K dt_min` (`dt_min` the shortest particle limit, `2^K` the
+//! smallest power of two that covers the longest, `K ≤ 8`; the deepest level then steps at
+//! `dt_min` itself, as a global step would) is cut into `2^40` ticks; particle `a` steps on
+//! level `k_a`, with step `dt_k = Δ / 2^k` (a power-of-two number of ticks), the longest power of two within its
 //! own limit `min(C h / v_sig, f (h/|a|)^{1/2})` and within [`NEIGHBOUR_STEP_RATIO`] (two
 //! levels) of its neighbours' current steps, the limiter that stops a shock from overrunning
 //! a sleeping particle (Saitoh & Makino 2009, ApJ 697, L99). A step may start only on a tick
@@ -233,11 +235,17 @@ impl Simulation {
         let remaining = t_stop - t0;
         let shortest = self.dt_next;
         let longest = self.dt_limit.iter().fold(shortest, |m, &d| m.max(d));
-        let target = longest.min(shortest * 2f64.powi(BLOCK_DEPTH));
-        let span = if remaining <= target {
-            remaining
-        } else {
+        // The block is the shortest limit times a power of two, so the deepest level steps at
+        // that limit itself, as a global step would, rather than up to twice as often.
+        let depth = (longest / shortest)
+            .log2()
+            .ceil()
+            .clamp(0.0, BLOCK_DEPTH as f64);
+        let target = shortest * 2f64.powi(depth as i32);
+        let span = if remaining <= 2.0 * target {
             remaining / (remaining / target).ceil()
+        } else {
+            target
         };
         let tick = span / BLOCK_TICKS as f64;
 
@@ -366,7 +374,10 @@ impl Simulation {
             }
             let close = now + ticks[a];
             let patience = (NEIGHBOUR_STEP_RATIO * ticks[a] as f64) as u64;
-            for range in cells.candidate_ranges(a) {
+            let reach = cells
+                .neighbour_reach(a, CubicSpline::SUPPORT)
+                .max(CubicSpline::SUPPORT * p.h[a]);
+            for range in cells.candidate_ranges_within(a, p.x[a], p.y[a], reach) {
                 for b in range {
                     if active[b] || end[b] <= now + patience {
                         continue;

@@ -7,13 +7,13 @@
 //! longitude `ϖ = atan2(E_y, E_x)`. A code in the corotating frame (`Ω_orb = 1`, secondary on
 //! `+x`) measures `ϖ_rot` against rotating axes; the inertial longitude is `ϖ = ϖ_rot + Ω t`.
 //! The precession rate is the slope of the unwrapped `ϖ(t)` by least squares
-//! ([`line_fit`]); its uncertainty is the slope's standard error from the residuals,
-//! `σ_b = [Σ r_i² / ((n − 2) Σ (t − t̄)²)]^{1/2}`.
+//! ([`line_fit`]); its uncertainty is the slope's standard error from the residuals
+//! ([`slope_standard_error`]).
 //!
 //! Inputs are plain slices, so both solvers (and the polar-binned view) use the same code.
 
 use crate::azimuthal_modes::{DiscEccentricity, disc_eccentricity, unwrap_phase};
-use crate::line_fit::line_fit;
+use crate::line_fit::{line_fit, slope_standard_error};
 
 /// The disc eccentricity of particles at corotating positions `(x, y)` about the primary,
 /// with **inertial** velocities `(vx, vy)` in the same (rotating) axes and masses `mass`,
@@ -63,10 +63,7 @@ pub fn apsidal_precession(times: &[f64], longitude: &[f64]) -> ApsidalPrecession
     );
     let unwrapped = unwrap_phase(longitude, 1);
     let fit = line_fit(times, &unwrapped);
-    let n = times.len() as f64;
-    let mean = times.iter().sum::<f64>() / n;
-    let sxx: f64 = times.iter().map(|t| (t - mean) * (t - mean)).sum();
-    let rate_error = (fit.rms * fit.rms * n / ((n - 2.0) * sxx)).sqrt();
+    let rate_error = slope_standard_error(times, &fit);
     let turned = (unwrapped[unwrapped.len() - 1] - unwrapped[0]).abs();
     ApsidalPrecession {
         rate: fit.slope,

@@ -28,6 +28,12 @@
 //!   reproducibly to round-off (the conservation check of the ring test).
 //! - [`eccentricity_vector`]: the mass-weighted eccentricity vector of particles in inertial
 //!   axes (for corotating codes too) and the apsidal precession rate fitted to its phase.
+//! - [`eccentricity_growth`]: the exponential growth rate of e(t) over a growth phase found
+//!   from the series (above the noise floor, below saturation).
+//! - [`periodogram`]: the Hann-windowed, zero-padded amplitude spectrum of an evenly sampled
+//!   series (realfft) and its strongest line in a band, refined between bins.
+//! - [`superhump`]: the superhump period excess ε from a light curve's spectrum and from the
+//!   apsidal precession rate, each with its error, for the cross-check of the two.
 //! - [`azimuthal_modes`]: azimuthal Fourier amplitudes and phases of Σ(r, φ) (realfft),
 //!   global mode strengths, the spiral pitch angle from the radial derivative of the mode
 //!   phase, its WKB reference, and disk eccentricity from the m = 1 mode and from the
@@ -63,6 +69,7 @@ pub mod bessel;
 pub mod binary_disk;
 pub mod conserved;
 pub mod disk_alpha;
+pub mod eccentricity_growth;
 pub mod eccentricity_vector;
 pub mod gauss_hermite;
 pub mod guiding_centre;
@@ -70,6 +77,7 @@ pub mod least_squares;
 pub mod line_fit;
 pub mod pair_torque;
 pub mod particle_binning;
+pub mod periodogram;
 pub mod polar_disk_view;
 pub mod profile;
 pub mod quadrature;
@@ -77,6 +85,7 @@ pub mod ring;
 pub mod smoothed_profile;
 pub mod steadiness;
 pub mod summation;
+pub mod superhump;
 pub mod viscosity_fit;
 
 pub use alpha::{
@@ -97,15 +106,19 @@ pub use disk_alpha::{
     AnnulusAlpha, AnnulusBudget, DiskAlphaFigures, DiskAlphaSampler, DiskAlphaSettings, ring_mean,
     rows_within,
 };
+pub use eccentricity_growth::{EccentricityGrowth, eccentricity_growth};
 pub use eccentricity_vector::{ApsidalPrecession, apsidal_precession, inertial_disc_eccentricity};
 pub use gauss_hermite::GaussHermite;
 pub use guiding_centre::{guiding_centre_radii, guiding_centre_radius};
-pub use line_fit::{LineFit, PowerLaw, line_fit, log_log_slope, power_law_fit};
+pub use line_fit::{
+    LineFit, PowerLaw, line_fit, log_log_slope, power_law_fit, slope_standard_error,
+};
 pub use pair_torque::torque_through_circles;
 pub use particle_binning::{
     ParticleBinning, RayleighFloor, eccentricity_vector_noise, m1_eccentricity_noise, mode_noise,
     ngp_window, planted_mode_sigmas,
 };
+pub use periodogram::{AmplitudeSpectrum, SpectralPeak};
 pub use polar_disk_view::PolarDiskView;
 pub use profile::{RadialBins, annulus_surface_density, l1_error};
 pub use quadrature::GaussLegendre;
@@ -116,4 +129,8 @@ pub use ring::{
 pub use smoothed_profile::{smooth_profile, smoothed_radial_density, smoothed_surface_density};
 pub use steadiness::Steadiness;
 pub use summation::{NeumaierSum, compensated_sum};
+pub use superhump::{
+    LightCurveSuperhump, MAX_PERIOD_EXCESS, PeriodExcess, light_curve_superhump,
+    precession_period_excess,
+};
 pub use viscosity_fit::{ProfileSample, ViscosityFit, ViscosityFitError, fit_viscosity};

@@ -51,6 +51,19 @@ pub fn line_fit(x: &[f64], y: &[f64]) -> LineFit {
     }
 }
 
+/// The standard error of a fitted slope from its residuals,
+/// `σ_b = [n rms² / ((n − 2) Σ (x − x̄)²)]^{1/2}` (units of y per unit of x): `NaN` with fewer
+/// than three points or when they share one abscissa.
+pub fn slope_standard_error(x: &[f64], fit: &LineFit) -> f64 {
+    let n = x.len() as f64;
+    let mean = x.iter().sum::<f64>() / n;
+    let sxx: f64 = x.iter().map(|t| (t - mean) * (t - mean)).sum();
+    if x.len() < 3 || sxx == 0.0 {
+        return f64::NAN;
+    }
+    (fit.rms * fit.rms * n / ((n - 2.0) * sxx)).sqrt()
+}
+
 /// A least-squares power law `y = prefactor · x^slope`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PowerLaw {

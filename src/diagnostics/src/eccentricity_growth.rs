@@ -1,0 +1,125 @@
+//! The exponential growth rate of a disk's eccentricity, over a growth phase found from the
+//! data.
+//!
+//! A disk that reaches the 3:1 resonance becomes eccentric through the coupling of the
+//! eccentric mode to the resonant tide, `e ∝ exp(λ t)` while `e` is small (Lubow 1991,
+//! ApJ 381, 259), until it saturates (Murray 1996, MNRAS 279, 402, §4). The rate is the slope
+//! of `ln e(t)` by least squares over the growth phase, which is read from the series itself:
+//!
+//! - the saturated level `e_sat` is the median of the last quarter of the samples;
+//! - the phase ends at the first sample with `e ≥ e_sat / 5`, before saturation bends the
+//!   curve much (for a logistic curve the local rate there is still 4/5 of λ);
+//! - it begins after the last earlier sample at or below `max(10 e_floor, e_sat / 100)`, where
+//!   `e_floor` is the measurement's noise floor (for `N` particles, the shot-noise floor of the
+//!   eccentricity), so that the floor, added to the growing mode, bends the fit by 10 % at
+//!   most at its start and noise is not fitted as growth.
+//!
+//! The fit needs at least 5 samples spanning at least one e-fold; otherwise there is no growth
+//! to report. Its uncertainty is the slope's standard error from the residuals.
+
+use crate::line_fit::{line_fit, slope_standard_error};
+
+/// The fitted growth of an eccentricity series.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EccentricityGrowth {
+    /// `λ = d ln e / dt` over the growth phase (per unit time).
+    pub rate: f64,
+    /// Its standard error (per unit time).
+    pub rate_error: f64,
+    /// The growth phase `[t_start, t_end]` the fit used.
+    pub window: [f64; 2],
+    /// Samples in the window.
+    pub samples: usize,
+    /// `ln(e_end / e_start)` over the window: the e-folds it spans.
+    pub e_folds: f64,
+    /// The saturated eccentricity, the median of the last quarter.
+    pub saturation: f64,
+}
+
+/// The growth of `e(t)` sampled at increasing `times`, above the noise floor `floor`;
+/// `None` if the series holds no growth phase of at least 5 samples and one e-fold.
+///
+/// # Panics
+/// If the slices differ in length.
+pub fn eccentricity_growth(times: &[f64], e: &[f64], floor: f64) -> Option<EccentricityGrowth> {
+    assert_eq!(times.len(), e.len(), "times and eccentricities must match");
+    let n = e.len();
+    if n < 8 {
+        return None;
+    }
+    let mut last_quarter: Vec<f64> = e[n - n / 4..].to_vec();
+    last_quarter.sort_by(f64::total_cmp);
+    let saturation = last_quarter[last_quarter.len() / 2];
+    let end = e.iter().position(|&v| v >= saturation / 5.0)?;
+    let low = (10.0 * floor).max(saturation / 100.0);
+    let start = e[..end]
+        .iter()
+        .rposition(|&v| v <= low)
+        .map_or(0, |i| i + 1);
+    let (t, ln_e): (Vec<f64>, Vec<f64>) = (start..=end).map(|i| (times[i], e[i].ln())).unzip();
+    let e_folds = ln_e[ln_e.len() - 1] - ln_e[0];
+    if t.len() < 5 || e_folds < 1.0 || ln_e.iter().any(|v| !v.is_finite()) {
+        return None;
+    }
+    let fit = line_fit(&t, &ln_e);
+    Some(EccentricityGrowth {
+        rate: fit.slope,
+        rate_error: slope_standard_error(&t, &fit),
+        window: [times[start], times[end]],
+        samples: t.len(),
+        e_folds,
+        saturation,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `e(t)` sampled every 0.5 from `e0 = 1e-4` to `e_sat = 0.1` at rate `rate`, logistic
+    /// (`e_sat / (1 + (e_sat/e0 − 1) exp(−λ t))`) or exponential until it stops at `e_sat`,
+    /// on a noise floor `floor` (alternating ±30 %).
+    fn series(rate: f64, logistic: bool, floor: f64) -> (Vec<f64>, Vec<f64>) {
+        let (e0, e_sat) = (1e-4, 0.1);
+        (0..400)
+            .map(|k| {
+                let t = 0.5 * k as f64;
+                let grown = if logistic {
+                    e_sat / (1.0 + (e_sat / e0 - 1.0) * (-rate * t).exp())
+                } else {
+                    (e0 * (rate * t).exp()).min(e_sat)
+                };
+                let wobble = if k % 2 == 0 { 1.3 } else { 0.7 };
+                (t, grown + floor * wobble)
+            })
+            .unzip()
+    }
+
+    #[test]
+    fn a_planted_growth_is_measured_over_its_own_phase() {
+        // λ = 0.05 from e = 1e-4 to 0.1 above a floor of 2e-4. The window starts once e is
+        // 10 floors up and ends at e_sat/5, spanning 2.3 e-folds. Exponential growth comes
+        // out within 5 % (measured 0.0482: the floor's share at the window's start flattens
+        // it); logistic growth within 15 % (measured 0.0449: the logistic's own bend,
+        // 1 − e/e_sat, lowers the mean local rate by 8 % over the window). A fit over the
+        // whole record, the control, reads 0.034, a third low: outside the tolerance.
+        let (t, e) = series(0.05, false, 2e-4);
+        let g = eccentricity_growth(&t, &e, 2e-4).expect("growth");
+        assert!((g.rate / 0.05 - 1.0).abs() < 0.05, "{g:?}");
+        assert!(g.e_folds > 2.0 && g.samples > 50, "{g:?}");
+        assert!((g.saturation - 0.1).abs() < 1e-3);
+        let (t, e) = series(0.05, true, 2e-4);
+        let g = eccentricity_growth(&t, &e, 2e-4).expect("growth");
+        assert!((g.rate / 0.05 - 1.0).abs() < 0.15, "{}", g.rate);
+        let ln_e: Vec<f64> = e.iter().map(|v| v.ln()).collect();
+        let whole = line_fit(&t, &ln_e).slope;
+        assert!(whole < 0.75 * 0.05, "{whole}");
+    }
+
+    #[test]
+    fn a_disk_that_stays_circular_has_no_growth() {
+        // The floor alone (λ = 0: e stays at 1e-4 under a 2e-4 floor) is not growth.
+        let (t, e) = series(0.0, true, 2e-4);
+        assert!(eccentricity_growth(&t, &e, 2e-4).is_none());
+    }
+}
