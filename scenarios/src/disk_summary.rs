@@ -4,7 +4,8 @@
 //! from it. Every key of those figures is spelled here and nowhere else.
 
 use roche_diagnostics::{
-    AlphaProfiles, AnnulusAlpha, BinaryDiskFigures, DiskAlphaFigures, DiskRadii, Winding,
+    AlphaProfiles, AnnulusAlpha, BinaryDiskFigures, DiskAlphaFigures, DiskRadii, SuperhumpFigures,
+    Winding,
 };
 use roche_io::{FigureValue, Series, Summary};
 
@@ -291,6 +292,139 @@ pub(crate) fn push_point_mass(summary: &mut Summary, d: &DiskAlphaFigures) {
         "M L-2",
         "window-averaged <Sigma> per ring",
     );
+}
+
+/// The superhump figures of a binary run: the growth of `e`, the saturated phase, the
+/// precession and the period excess from it and from the light curve.
+pub(crate) fn push_superhump(summary: &mut Summary, s: &SuperhumpFigures) {
+    summary.push(
+        "superhump_times",
+        s.times.clone(),
+        "T",
+        "times of the superhump samples (every time-series sample, >= 20 per orbit)",
+    );
+    summary.push(
+        "superhump_eccentricity",
+        s.eccentricity.clone(),
+        "1",
+        "e(t): |sum m e_vec| / sum m of the disk (inside 0.60 a/(1+q)) at each sample",
+    );
+    summary.push(
+        "superhump_periastron_longitude",
+        s.longitude.clone(),
+        "rad",
+        "longitude of periastron of that vector in inertial axes, unwrapped",
+    );
+    summary.push(
+        "eccentricity_noise_floor",
+        s.floor,
+        "1",
+        "noise floor (rms) of e the growth and the eccentric test use",
+    );
+    if let Some(g) = &s.growth {
+        summary.push(
+            "eccentricity_growth_rate",
+            g.rate,
+            "1/T",
+            "d ln e / dt fitted over the growth phase (from 3 noise floors or e_sat/100 to e_sat/4)",
+        );
+        summary.push(
+            "eccentricity_growth_rate_error",
+            g.rate_error,
+            "1/T",
+            "standard error of that rate from the fit residuals",
+        );
+        summary.push(
+            "eccentricity_growth_window",
+            g.window.to_vec(),
+            "T",
+            "the growth phase [t0, t1] fitted",
+        );
+        summary.push(
+            "eccentricity_growth_e_folds",
+            g.e_folds,
+            "1",
+            "ln(e_end / e_start) over the growth phase",
+        );
+    }
+    summary.push(
+        "saturated_window",
+        s.saturated.to_vec(),
+        "T",
+        "the phase after the growth window (the run's second half without growth)",
+    );
+    summary.push(
+        "saturated_eccentricity",
+        s.saturated_eccentricity,
+        "1",
+        "mean e over the saturated phase",
+    );
+    summary.push(
+        "eccentric",
+        if s.eccentric { "yes" } else { "no" },
+        "",
+        "whether that mean exceeds 3 noise floors",
+    );
+    if let Some(p) = &s.precession {
+        summary.push(
+            "precession_rate",
+            p.rate,
+            "rad/T",
+            "d varpi / dt over the saturated phase, inertial (> 0 prograde)",
+        );
+        summary.push(
+            "precession_rate_error",
+            p.rate_error,
+            "rad/T",
+            "standard error of that rate from the fit residuals",
+        );
+    }
+    if let Some(e) = &s.excess_from_precession {
+        summary.push(
+            "period_excess_precession",
+            e.epsilon,
+            "1",
+            "epsilon = omega / (Omega_orb - omega) from the precession rate",
+        );
+        summary.push(
+            "period_excess_precession_error",
+            e.error,
+            "1",
+            "its error, propagated from the precession rate's",
+        );
+    }
+    if let Some(l) = &s.light_curve {
+        summary.push(
+            "superhump_period",
+            l.excess.superhump_period,
+            "T",
+            "period of the light curve's strongest line between f_orb / 1.25 and f_orb - 2/T (saturated phase)",
+        );
+        summary.push(
+            "period_excess_light_curve",
+            l.excess.epsilon,
+            "1",
+            "epsilon = P_sh / P_orb - 1 of that line",
+        );
+        summary.push(
+            "period_excess_light_curve_error",
+            l.excess.error,
+            "1",
+            "its error from the Rayleigh resolution 1/T",
+        );
+        summary.push(
+            "superhump_contrast",
+            l.peak.contrast,
+            "1",
+            "the line's amplitude over the band's median amplitude",
+        );
+        summary.push(
+            "superhump_detected",
+            if l.detected { "yes" } else { "no" },
+            "",
+            "whether the line is a main lobe standing 5 times above the band's median",
+        );
+    }
 }
 
 fn push_window(summary: &mut Summary, [t0, t1]: [f64; 2], samples: usize) {

@@ -45,6 +45,7 @@ mod validate;
 
 mod grid_plots;
 mod plots;
+mod superhump_plots;
 mod sweep_plots;
 
 pub use failure::Failure;

@@ -1,6 +1,7 @@
 //! The time loop every solver's run shares: snapshots at `k · t_end / N`, the time series
-//! sampled at the end of the first step past each of ~[`SERIES_SAMPLES`] times (so sampling
-//! never shortens a step) and at every snapshot, the `run.max_steps` guard, the progress bar,
+//! sampled at the end of the first step past each of ~[`SERIES_SAMPLES`] times, or
+//! [`SERIES_SAMPLES_PER_ORBIT`] per orbit in a binary where that is more (so sampling never
+//! shortens a step), and at every snapshot, the `run.max_steps` guard, the progress bar,
 //! and, on a numerical failure, a series written up to the failure and the name of the last
 //! good snapshot.
 
@@ -10,7 +11,7 @@ use std::time::{Duration, Instant};
 use indicatif::{ProgressBar, ProgressStyle};
 use roche_diagnostics::BinaryDiskFigures;
 use roche_io::{AttrValue, Format, Series, Summary, snapshot_file_name};
-use roche_scene::Scene;
+use roche_scene::{Gravity, Scene};
 
 use crate::Failure;
 
@@ -27,6 +28,10 @@ pub struct RunOutcome {
 
 /// Samples of the time series per run, at least (rounded up to a multiple of the snapshots).
 const SERIES_SAMPLES: usize = 200;
+
+/// Samples of the time series per binary orbit (`P_orb = 2π`), at least: the superhump light
+/// curve's sampling (Murray 1996 resolves the superhump with 20 or more per orbit).
+const SERIES_SAMPLES_PER_ORBIT: f64 = 20.0;
 
 /// What the loop needs from a solver.
 pub(crate) trait Stepper {
@@ -84,8 +89,13 @@ pub(crate) fn run_loop<S: Stepper>(
 ) -> Result<f64, Failure> {
     let io = |e: roche_io::IoError| Failure::User(e.to_string());
     let n_snap = scene.run.snapshots;
-    let n_samples = SERIES_SAMPLES.div_ceil(n_snap) * n_snap;
     let t_end = scene.run.t_end;
+    let orbits = match scene.gravity {
+        Gravity::Binary { .. } => t_end / std::f64::consts::TAU,
+        _ => 0.0,
+    };
+    let wanted = SERIES_SAMPLES.max((SERIES_SAMPLES_PER_ORBIT * orbits).ceil() as usize);
+    let n_samples = wanted.div_ceil(n_snap) * n_snap;
     let series_path = out.dir.join("series.nc");
     record(sim, series);
     snapshot(sim, 0)?;

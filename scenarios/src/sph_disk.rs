@@ -24,11 +24,21 @@
 //!
 //! The binning and the view's buffers are allocated once; a sample allocates nothing beyond
 //! what the accumulator keeps.
+//!
+//! The superhump measurement ([`SuperhumpHistory`]) takes every sample of the run's time
+//! series (20 or more per orbit) at which the disk holds a particle: the mass-weighted eccentricity vector of the particles
+//! inside Paczyński's truncation radius `0.60 a/(1+q)` (the disk, without the stream's far
+//! end), turned to inertial axes by `Ω_orb t`, and the viscous dissipation rate as the
+//! light curve. Its noise floor is that of the eccentricity vector of `N` particles whose
+//! velocities scatter by the sound speed, `s_r = s_φ = c/v_K` at `r₃₁`
+//! ([`eccentricity_vector_noise`]): an upper bound, since SPH particles' velocities are
+//! smoother than thermal.
 
 use ndarray::ArrayView2;
 use roche_diagnostics::{
     BinaryDiskAccumulator, BinaryDiskFigures, BinaryDiskSettings, ParticleBinning, PolarDiskView,
-    PolarMesh, mode_noise, rows_within,
+    PolarMesh, SuperhumpFigures, SuperhumpHistory, eccentricity_vector_noise,
+    inertial_disc_eccentricity_within, mode_noise, rows_within,
 };
 use roche_io::Summary;
 use roche_potential::Binary;
@@ -47,6 +57,11 @@ const DEFAULT_INNER_RADIUS: f64 = 0.02;
 pub(crate) struct SphDiskMeasurement {
     buffers: ViewBuffers,
     accumulator: Box<BinaryDiskAccumulator>,
+    superhump: SuperhumpHistory,
+    /// `G M₁`, the radius of the disk's eccentricity vector and `c/v_K` at `r₃₁`.
+    gm: f64,
+    disk_radius: f64,
+    thermal_speed_ratio: f64,
 }
 
 /// The buffers a particle state is turned into a [`PolarDiskView`] with.
@@ -82,6 +97,9 @@ impl SphDiskMeasurement {
             .iter()
             .map(|&r| scene.eos.sound_speed_at(r).powi(2))
             .collect();
+        let r31 = binary.resonance_radius_31();
+        let (gm, disk_radius) = (binary.m1(), binary.tidal_truncation_paczynski());
+        let thermal_speed_ratio = scene.eos.sound_speed_at(r31) / (gm / r31).sqrt();
         let accumulator = Box::new(BinaryDiskAccumulator::new(mesh.clone(), settings)?);
         Some(Self {
             buffers: ViewBuffers {
@@ -91,6 +109,10 @@ impl SphDiskMeasurement {
                 sound_speed2,
             },
             accumulator,
+            superhump: SuperhumpHistory::new(),
+            gm,
+            disk_radius,
+            thermal_speed_ratio,
         })
     }
 
@@ -99,8 +121,25 @@ impl SphDiskMeasurement {
         self.buffers.binning.mesh()
     }
 
-    /// Adds the state of `sim` if the accumulator wants its time.
+    /// Adds the state of `sim` to the superhump history, and to the accumulator if it wants
+    /// its time.
     pub fn sample(&mut self, sim: &Simulation) {
+        let p = sim.particles();
+        let e = inertial_disc_eccentricity_within(
+            self.gm,
+            &p.x,
+            &p.y,
+            &p.vx,
+            &p.vy,
+            &p.mass,
+            self.disk_radius,
+            sim.time(),
+        );
+        // An empty disk (a lobe the stream has not reached yet) has no eccentricity.
+        if e.mass > 0.0 {
+            self.superhump
+                .push(sim.time(), e.vector, sim.dissipation_rate());
+        }
         if self.accumulator.wants(sim.time()) {
             self.buffers.bin(sim);
             self.accumulator.sample(sim.time(), &self.buffers.view());
@@ -112,6 +151,22 @@ impl SphDiskMeasurement {
     pub fn finish(&mut self, sim: &Simulation) -> Option<BinaryDiskFigures> {
         self.buffers.bin(sim);
         self.accumulator.finish(&self.buffers.view())
+    }
+
+    /// The superhump figures of the run whose final state is `sim` (`None` below 8 samples
+    /// or with no particle in the disk).
+    pub fn superhump(&self, sim: &Simulation) -> Option<SuperhumpFigures> {
+        let p = sim.particles();
+        let r2 = self.disk_radius * self.disk_radius;
+        let n = (0..p.len())
+            .filter(|&i| p.x[i] * p.x[i] + p.y[i] * p.y[i] < r2)
+            .count();
+        if n == 0 {
+            return None;
+        }
+        let s = self.thermal_speed_ratio;
+        let floor = eccentricity_vector_noise(n as f64, s, s, 0.0).rms;
+        self.superhump.finish(1.0, floor)
     }
 
     /// The shot-noise floors of the figures `b` on the last state binned (that of

@@ -22,6 +22,7 @@ use crate::run_loop::{
     RunOutcome, SeriesFile, file_attributes, prepare_dir, run_figures, run_loop,
 };
 use crate::sph_disk::SphDiskMeasurement;
+use crate::superhump_plots;
 
 /// Runs a validated SPH scene into `dir` in the NetCDF `format`.
 pub fn run_sph_scene(
@@ -131,6 +132,10 @@ pub fn run_sph_scene(
         disk_summary::push_binary(&mut summary, b);
         m.push_noise_floors(&mut summary, b);
     }
+    let superhump = measurement.as_ref().and_then(|m| m.superhump(&sim));
+    if let Some(s) = &superhump {
+        disk_summary::push_superhump(&mut summary, s);
+    }
     roche_io::write_summary(&dir.join("summary.json"), &summary).map_err(io)?;
     if scene.output.plots {
         sph_figures(dir, scene, ring.as_ref(), &series, &ring_snaps).map_err(io)?;
@@ -139,6 +144,14 @@ pub fn run_sph_scene(
         let profiles = disk_summary::binary_profiles(&summary, &series);
         if let (Some(m), Some(profiles)) = (&measurement, &profiles) {
             binary_figures(dir, scene, &sim, m, profiles).map_err(io)?;
+        }
+        if let Some(s) = &superhump {
+            superhump_plots::superhump(
+                &dir.join("superhump.png"),
+                &format!("{}: superhump measurement", scene.name),
+                s,
+            )
+            .map_err(io)?;
         }
     }
     Ok(RunOutcome {

@@ -43,6 +43,28 @@ const SPH_ONLY: &[&str] = &[
     "mode_noise_floor_ring_rms",
     "mode_noise_floor_annulus_rms",
     "mode_noise_floor_profile",
+    // The superhump measurement (e(t), the precession, the light curve's period excess) is
+    // fed by SPH runs only so far: the grid has no dissipation light curve yet.
+    "superhump_times",
+    "superhump_eccentricity",
+    "superhump_periastron_longitude",
+    "eccentricity_noise_floor",
+    "eccentricity_growth_rate",
+    "eccentricity_growth_rate_error",
+    "eccentricity_growth_window",
+    "eccentricity_growth_e_folds",
+    "saturated_window",
+    "saturated_eccentricity",
+    "eccentric",
+    "precession_rate",
+    "precession_rate_error",
+    "period_excess_precession",
+    "period_excess_precession_error",
+    "superhump_period",
+    "period_excess_light_curve",
+    "period_excess_light_curve_error",
+    "superhump_contrast",
+    "superhump_detected",
 ];
 
 /// The PNGs of a binary-disk run, drawn by the same code for both solvers.

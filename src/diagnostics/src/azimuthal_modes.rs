@@ -817,9 +817,28 @@ pub fn disc_eccentricity(
     vy: &[f64],
     mass: &[f64],
 ) -> DiscEccentricity {
+    disc_eccentricity_within(gm, x, y, vx, vy, mass, f64::INFINITY)
+}
+
+/// [`disc_eccentricity`] of the particles with `x² + y² < radius²`.
+///
+/// # Panics
+/// If the slices differ in length.
+pub fn disc_eccentricity_within(
+    gm: f64,
+    x: &[f64],
+    y: &[f64],
+    vx: &[f64],
+    vy: &[f64],
+    mass: &[f64],
+    radius: f64,
+) -> DiscEccentricity {
     check_lengths(&[x.len(), y.len(), vx.len(), vy.len(), mass.len()]);
+    let r2 = radius * radius;
     DiscEccentricity::from_sums(chunked_sums(x.len(), |p, sums| {
-        add_eccentricity(sums, gm, [x[p], y[p]], [vx[p], vy[p]], mass[p]);
+        if x[p] * x[p] + y[p] * y[p] < r2 {
+            add_eccentricity(sums, gm, [x[p], y[p]], [vx[p], vy[p]], mass[p]);
+        }
     }))
 }
 

@@ -7,12 +7,13 @@
 //! of `ln e(t)` by least squares over the growth phase, which is read from the series itself:
 //!
 //! - the saturated level `e_sat` is the median of the last quarter of the samples;
-//! - the phase ends at the first sample with `e ≥ e_sat / 5`, before saturation bends the
-//!   curve much (for a logistic curve the local rate there is still 4/5 of λ);
-//! - it begins after the last earlier sample at or below `max(10 e_floor, e_sat / 100)`, where
-//!   `e_floor` is the measurement's noise floor (for `N` particles, the shot-noise floor of the
-//!   eccentricity), so that the floor, added to the growing mode, bends the fit by 10 % at
-//!   most at its start and noise is not fitted as growth.
+//! - the phase ends at the first sample with `e ≥ e_sat / 4`, before saturation bends the
+//!   curve much (for a logistic curve the local rate there is still 3/4 of λ);
+//! - it begins after the last earlier sample at or below `max(3 e_floor, e_sat / 100)`, where
+//!   `e_floor` is the rms of the measurement's noise (for `N` particles, the shot-noise floor
+//!   of the eccentricity vector), so that noise is not fitted as growth: a noise vector of
+//!   random phase adds to the mode's in quadrature, raising `ln e` by `e_floor² / 2e²`, 6 %
+//!   at the window's start.
 //!
 //! The fit needs at least 5 samples spanning at least one e-fold; otherwise there is no growth
 //! to report. Its uncertainty is the slope's standard error from the residuals.
@@ -50,8 +51,8 @@ pub fn eccentricity_growth(times: &[f64], e: &[f64], floor: f64) -> Option<Eccen
     let mut last_quarter: Vec<f64> = e[n - n / 4..].to_vec();
     last_quarter.sort_by(f64::total_cmp);
     let saturation = last_quarter[last_quarter.len() / 2];
-    let end = e.iter().position(|&v| v >= saturation / 5.0)?;
-    let low = (10.0 * floor).max(saturation / 100.0);
+    let end = e.iter().position(|&v| v >= saturation / 4.0)?;
+    let low = (3.0 * floor).max(saturation / 100.0);
     let start = e[..end]
         .iter()
         .rposition(|&v| v <= low)
@@ -77,8 +78,9 @@ mod tests {
     use super::*;
 
     /// `e(t)` sampled every 0.5 from `e0 = 1e-4` to `e_sat = 0.1` at rate `rate`, logistic
-    /// (`e_sat / (1 + (e_sat/e0 − 1) exp(−λ t))`) or exponential until it stops at `e_sat`,
-    /// on a noise floor `floor` (alternating ±30 %).
+    /// (`e_sat / (1 + (e_sat/e0 − 1) exp(−λ t))`) or exponential until it stops at `e_sat`:
+    /// the length of the mode's vector plus a noise vector of length `floor` and a phase that
+    /// turns by an irrational fraction of a turn per sample.
     fn series(rate: f64, logistic: bool, floor: f64) -> (Vec<f64>, Vec<f64>) {
         let (e0, e_sat) = (1e-4, 0.1);
         (0..400)
@@ -89,28 +91,29 @@ mod tests {
                 } else {
                     (e0 * (rate * t).exp()).min(e_sat)
                 };
-                let wobble = if k % 2 == 0 { 1.3 } else { 0.7 };
-                (t, grown + floor * wobble)
+                let phase = std::f64::consts::TAU * 0.618_034 * k as f64;
+                let (s, c) = phase.sin_cos();
+                (t, (grown + floor * c).hypot(floor * s))
             })
             .unzip()
     }
 
     #[test]
     fn a_planted_growth_is_measured_over_its_own_phase() {
-        // λ = 0.05 from e = 1e-4 to 0.1 above a floor of 2e-4. The window starts once e is
-        // 10 floors up and ends at e_sat/5, spanning 2.3 e-folds. Exponential growth comes
-        // out within 5 % (measured 0.0482: the floor's share at the window's start flattens
-        // it); logistic growth within 15 % (measured 0.0449: the logistic's own bend,
-        // 1 − e/e_sat, lowers the mean local rate by 8 % over the window). A fit over the
-        // whole record, the control, reads 0.034, a third low: outside the tolerance.
+        // λ = 0.05 from e = 1e-4 to 0.1 under a noise floor of 2e-4. The window starts once
+        // e is 3 floors up and ends at e_sat/4, spanning 3.7 e-folds. Exponential growth
+        // comes out within 3 % (measured 0.04994); logistic growth within 10 % (measured 0.0468:
+        // the logistic's own bend, 1 − e/e_sat, lowers the mean local rate by 6 % over the
+        // window). A fit over the whole record, the control, reads 0.0362: outside the
+        // tolerance.
         let (t, e) = series(0.05, false, 2e-4);
         let g = eccentricity_growth(&t, &e, 2e-4).expect("growth");
-        assert!((g.rate / 0.05 - 1.0).abs() < 0.05, "{g:?}");
-        assert!(g.e_folds > 2.0 && g.samples > 50, "{g:?}");
+        assert!((g.rate / 0.05 - 1.0).abs() < 0.03, "{g:?}");
+        assert!(g.e_folds > 3.0 && g.samples > 50, "{g:?}");
         assert!((g.saturation - 0.1).abs() < 1e-3);
         let (t, e) = series(0.05, true, 2e-4);
         let g = eccentricity_growth(&t, &e, 2e-4).expect("growth");
-        assert!((g.rate / 0.05 - 1.0).abs() < 0.15, "{}", g.rate);
+        assert!((g.rate / 0.05 - 1.0).abs() < 0.1, "{}", g.rate);
         let ln_e: Vec<f64> = e.iter().map(|v| v.ln()).collect();
         let whole = line_fit(&t, &ln_e).slope;
         assert!(whole < 0.75 * 0.05, "{whole}");

@@ -12,7 +12,7 @@
 //!
 //! Inputs are plain slices, so both solvers (and the polar-binned view) use the same code.
 
-use crate::azimuthal_modes::{DiscEccentricity, disc_eccentricity, unwrap_phase};
+use crate::azimuthal_modes::{DiscEccentricity, disc_eccentricity_within, unwrap_phase};
 use crate::line_fit::{line_fit, slope_standard_error};
 
 /// The disc eccentricity of particles at corotating positions `(x, y)` about the primary,
@@ -29,7 +29,23 @@ pub fn inertial_disc_eccentricity(
     mass: &[f64],
     frame_angle: f64,
 ) -> DiscEccentricity {
-    let mut e = disc_eccentricity(gm, x, y, vx, vy, mass);
+    inertial_disc_eccentricity_within(gm, x, y, vx, vy, mass, f64::INFINITY, frame_angle)
+}
+
+/// [`inertial_disc_eccentricity`] of the particles closer than `radius` to the primary (the
+/// disk without the stream's far end).
+#[allow(clippy::too_many_arguments)]
+pub fn inertial_disc_eccentricity_within(
+    gm: f64,
+    x: &[f64],
+    y: &[f64],
+    vx: &[f64],
+    vy: &[f64],
+    mass: &[f64],
+    radius: f64,
+    frame_angle: f64,
+) -> DiscEccentricity {
+    let mut e = disc_eccentricity_within(gm, x, y, vx, vy, mass, radius);
     let (s, c) = frame_angle.sin_cos();
     let [ex, ey] = e.vector;
     e.vector = [c * ex - s * ey, s * ex + c * ey];

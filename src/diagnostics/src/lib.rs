@@ -34,6 +34,8 @@
 //!   series (realfft) and its strongest line in a band, refined between bins.
 //! - [`superhump`]: the superhump period excess ε from a light curve's spectrum and from the
 //!   apsidal precession rate, each with its error, for the cross-check of the two.
+//! - [`superhump_history`]: a run's e(t), ϖ(t) and light curve, and what they give: the
+//!   growth, the precession and the period excess two ways.
 //! - [`azimuthal_modes`]: azimuthal Fourier amplitudes and phases of Σ(r, φ) (realfft),
 //!   global mode strengths, the spiral pitch angle from the radial derivative of the mode
 //!   phase, its WKB reference, and disk eccentricity from the m = 1 mode and from the
@@ -86,6 +88,7 @@ pub mod smoothed_profile;
 pub mod steadiness;
 pub mod summation;
 pub mod superhump;
+pub mod superhump_history;
 pub mod viscosity_fit;
 
 pub use alpha::{
@@ -94,8 +97,9 @@ pub use alpha::{
 };
 pub use azimuthal_modes::{
     AzimuthalFourier, DiscEccentricity, GlobalMode, LogSpiralFit, ModeSpectrum, PitchAngle,
-    Winding, disc_eccentricity, fit_log_spiral, particle_mode, pitch_angle_profile,
-    polar_disc_eccentricity, unwrap_phase, wkb_tan_pitch, wkb_tan_pitch_keplerian,
+    Winding, disc_eccentricity, disc_eccentricity_within, fit_log_spiral, particle_mode,
+    pitch_angle_profile, polar_disc_eccentricity, unwrap_phase, wkb_tan_pitch,
+    wkb_tan_pitch_keplerian,
 };
 pub use bessel::bessel_i_scaled;
 pub use binary_disk::{
@@ -107,7 +111,10 @@ pub use disk_alpha::{
     rows_within,
 };
 pub use eccentricity_growth::{EccentricityGrowth, eccentricity_growth};
-pub use eccentricity_vector::{ApsidalPrecession, apsidal_precession, inertial_disc_eccentricity};
+pub use eccentricity_vector::{
+    ApsidalPrecession, apsidal_precession, inertial_disc_eccentricity,
+    inertial_disc_eccentricity_within,
+};
 pub use gauss_hermite::GaussHermite;
 pub use guiding_centre::{guiding_centre_radii, guiding_centre_radius};
 pub use line_fit::{
@@ -133,4 +140,5 @@ pub use superhump::{
     LightCurveSuperhump, MAX_PERIOD_EXCESS, PeriodExcess, light_curve_superhump,
     precession_period_excess,
 };
+pub use superhump_history::{SuperhumpFigures, SuperhumpHistory};
 pub use viscosity_fit::{ProfileSample, ViscosityFit, ViscosityFitError, fit_viscosity};

@@ -15,10 +15,15 @@
 //! so a sinusoid `A cos(2π f t + φ)` at a bin frequency, far from other lines, reads `A_j = A`.
 //! A line's frequency is refined between bins by the parabola through `ln A` at the highest
 //! bin and its two neighbours (the Hann main lobe is nearly Gaussian, so the parabola in
-//! `ln A` is nearly exact: better than 1 % of a bin with `p ≥ 4`).
+//! `ln A` is nearly exact: better than 1 % of a bin with `p ≥ 4`). Where a neighbour is below
+//! a tenth of the peak (a narrow sidelobe next to a null, where `ln A` plunges) the parabola
+//! is taken through `A` itself, which cannot overshoot the highest bin by more than 1/8.
 //!
 //! Two lines closer than about `2/T` (the Hann main lobe's half width) are not separated, and
-//! the frequency of a line is quoted with the Rayleigh resolution `1/T` as its uncertainty.
+//! the frequency of a line is quoted with the Rayleigh resolution `1/T` as its uncertainty. A
+//! peak is a line's main lobe, rather than a sidelobe leaked from a stronger line nearby, when
+//! the amplitude half a resolution either side stays above half its own: the Hann main lobe
+//! keeps 0.85 there, while a sidelobe, `1/T` wide between its nulls, falls to nothing.
 
 use std::ops::RangeInclusive;
 
@@ -47,6 +52,9 @@ pub struct SpectralPeak {
     /// The peak amplitude over the median amplitude of the band's bins: how far the line
     /// stands above the band's noise.
     pub contrast: f64,
+    /// Whether the peak has the width of a line's main lobe (above half its amplitude half a
+    /// resolution either side), not that of a sidelobe.
+    pub main_lobe: bool,
 }
 
 impl AmplitudeSpectrum {
@@ -116,24 +124,39 @@ impl AmplitudeSpectrum {
             .copied()
             .filter(|&j| a[j] > a[j - 1] && a[j] > a[j + 1])
             .max_by(|&i, &k| a[i].total_cmp(&a[k]))?;
-        let (lo, mid, hi) = (a[j - 1].ln(), a[j].ln(), a[j + 1].ln());
-        let curvature = lo - 2.0 * mid + hi;
-        let (shift, log_peak) = if lo.is_finite() && hi.is_finite() && curvature < 0.0 {
-            let d = 0.5 * (lo - hi) / curvature;
-            (d, mid - 0.25 * (lo - hi) * d)
-        } else {
-            (0.0, mid)
-        };
+        let smooth = a[j - 1].min(a[j + 1]) >= 0.1 * a[j];
+        let at = |k: usize| if smooth { a[k].ln() } else { a[k] };
+        let (lo, mid, hi) = (at(j - 1), at(j), at(j + 1));
+        // The highest bin is a strict local maximum, so the curvature is negative.
+        let shift = 0.5 * (lo - hi) / (lo - 2.0 * mid + hi);
+        let vertex = mid - 0.25 * (lo - hi) * shift;
         let mut in_band: Vec<f64> = bins.iter().map(|&k| a[k]).collect();
         in_band.sort_by(f64::total_cmp);
         let median = in_band[in_band.len() / 2];
-        let amplitude = log_peak.exp();
+        let amplitude = if smooth { vertex.exp() } else { vertex };
+        let centre = j as f64 + shift;
+        let half_width = 0.5 * self.resolution() / self.frequency_step;
+        let main_lobe = [centre - half_width, centre + half_width]
+            .into_iter()
+            .all(|x| self.interpolate(x).is_some_and(|v| v > 0.5 * amplitude));
         Some(SpectralPeak {
-            frequency: (j as f64 + shift) * self.frequency_step,
+            frequency: centre * self.frequency_step,
             amplitude,
             resolution: self.resolution(),
             contrast: amplitude / median,
+            main_lobe,
         })
+    }
+
+    /// `A` at the fractional bin `x`, linear between bins; `None` off the spectrum.
+    fn interpolate(&self, x: f64) -> Option<f64> {
+        let a = &self.amplitude;
+        if !(x >= 0.0 && x <= (a.len() - 1) as f64) {
+            return None;
+        }
+        let k = (x as usize).min(a.len() - 2);
+        let w = x - k as f64;
+        Some(a[k] + w * (a[k + 1] - a[k]))
     }
 }
 
@@ -171,7 +194,7 @@ mod tests {
         assert!((p.frequency - 0.137).abs() < 0.01 * bin, "{}", p.frequency);
         assert!((p.amplitude / 0.3 - 1.0).abs() < 0.01, "{}", p.amplitude);
         assert!((p.resolution - 1.0 / 500.0).abs() < 1e-15);
-        assert!(p.contrast > 100.0, "{}", p.contrast);
+        assert!(p.contrast > 100.0 && p.main_lobe, "{p:?}");
     }
 
     #[test]
@@ -189,5 +212,10 @@ mod tests {
             p.frequency
         );
         assert!((p.amplitude / 0.05 - 1.0).abs() < 0.05, "{}", p.amplitude);
+        assert!(p.main_lobe);
+        // Between the lines, the first sidelobe of the strong one (2.5/T from it) is a peak
+        // but not a main lobe.
+        let leak = s.peak(0.97..=0.98).expect("a sidelobe");
+        assert!(!leak.main_lobe, "{leak:?}");
     }
 }

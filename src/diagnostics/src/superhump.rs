@@ -20,9 +20,9 @@
 //! The band stops short of `f_orb` by the window's main-lobe half width `2/T`, so that an
 //! orbital line cannot pass for the superhump: a superhump is found only in a record
 //! `T > 2 (1 + ε) / (ε f_orb)`, about 35 orbits at `ε = 0.06`. A line is detected when it
-//! stands [`DETECTION_CONTRAST`] times above the band's median amplitude: for noise alone the
+//! stands [`DETECTION_CONTRAST`] times above the band's median amplitude (for noise alone the
 //! amplitudes are Rayleigh-distributed, and a bin reaches that level with probability
-//! `exp(−(5 · 1.18)² / 2) ≈ 3e-8`. The two measurements agree within their errors when the
+//! `exp(−(5 · 1.18)² / 2) ≈ 3e-8`) and is a main lobe, not a sidelobe of the orbital line. The two measurements agree within their errors when the
 //! modulation is the precessing disk's.
 
 use crate::periodogram::{AmplitudeSpectrum, SpectralPeak};
@@ -52,7 +52,8 @@ pub struct LightCurveSuperhump {
     pub peak: SpectralPeak,
     /// The period excess it gives.
     pub excess: PeriodExcess,
-    /// Whether the line stands [`DETECTION_CONTRAST`] times above the band's median.
+    /// Whether the line is a main lobe standing [`DETECTION_CONTRAST`] times above the
+    /// band's median.
     pub detected: bool,
 }
 
@@ -75,7 +76,7 @@ pub fn light_curve_superhump(
             error: orbital_frequency * peak.resolution / (f_sh * f_sh),
             superhump_period: 1.0 / f_sh,
         },
-        detected: peak.contrast >= DETECTION_CONTRAST,
+        detected: peak.main_lobe && peak.contrast >= DETECTION_CONTRAST,
     })
 }
 

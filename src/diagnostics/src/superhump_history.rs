@@ -1,0 +1,246 @@
+//! The superhump measurement of a run: the disk's eccentricity vector and its luminosity
+//! sampled through the run, and what they give — the growth of `e`, the apsidal precession,
+//! and the period excess from the light curve and from the precession, side by side
+//! (Murray 1996, MNRAS 279, 402: exponential growth, an eccentric equilibrium, prograde
+//! precession, the dissipation modulated at the superhump period).
+//!
+//! Solver-neutral: each sample is a time, the disk's mass-weighted eccentricity vector in
+//! **inertial** axes (a corotating code turns its vector by `Ω_orb t`,
+//! [`crate::inertial_disc_eccentricity`]) and the luminosity proxy `L` (the SPH viscous
+//! dissipation rate, a grid's heating rate).
+//!
+//! - **Growth** ([`eccentricity_growth`]) over the phase found from `e(t)`.
+//! - **The saturated phase** is what follows the growth window (the second half of the run
+//!   when no growth is found). Over it:
+//!   - the precession rate, the least-squares slope of the unwrapped longitude of periastron
+//!     ([`apsidal_precession`]), and the period excess it implies
+//!     ([`precession_period_excess`]);
+//!   - the light curve, put on an even time grid by linear interpolation between the samples
+//!     (a run samples at the end of the step that passes each sampling time, so its spacing
+//!     is uneven by up to a step), its amplitude spectrum ([`AmplitudeSpectrum`], padded 8
+//!     times) and the superhump line ([`light_curve_superhump`]).
+//! - The disk is **eccentric** over that phase when its mean `e` exceeds 3 noise floors.
+
+use crate::azimuthal_modes::unwrap_phase;
+use crate::eccentricity_growth::{EccentricityGrowth, eccentricity_growth};
+use crate::eccentricity_vector::{ApsidalPrecession, apsidal_precession};
+use crate::periodogram::AmplitudeSpectrum;
+use crate::superhump::{
+    LightCurveSuperhump, PeriodExcess, light_curve_superhump, precession_period_excess,
+};
+
+/// Zero-padding factor of the light curve's spectrum.
+const PADDING: usize = 8;
+
+/// The samples of a run.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SuperhumpHistory {
+    times: Vec<f64>,
+    vectors: Vec<[f64; 2]>,
+    luminosity: Vec<f64>,
+}
+
+/// What the samples of a run add up to.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SuperhumpFigures {
+    /// The sample times.
+    pub times: Vec<f64>,
+    /// `e(t)`, the length of the eccentricity vector.
+    pub eccentricity: Vec<f64>,
+    /// `ϖ(t)`, the longitude of periastron in inertial axes, unwrapped (radians).
+    pub longitude: Vec<f64>,
+    /// `L(t)` as sampled.
+    pub luminosity: Vec<f64>,
+    /// The noise floor of `e` the measurement was given.
+    pub floor: f64,
+    /// The growth of `e`, where the run shows one.
+    pub growth: Option<EccentricityGrowth>,
+    /// The saturated phase `[t0, t1]`.
+    pub saturated: [f64; 2],
+    /// The mean `e` over it.
+    pub saturated_eccentricity: f64,
+    /// Whether that mean exceeds 3 noise floors.
+    pub eccentric: bool,
+    /// The precession over the saturated phase (3 samples or more).
+    pub precession: Option<ApsidalPrecession>,
+    /// The period excess it implies (where the disk precesses slower than the binary).
+    pub excess_from_precession: Option<PeriodExcess>,
+    /// The light curve's spectrum over the saturated phase: frequencies (cycles per unit
+    /// time) and amplitudes (units of `L`); empty below 8 samples.
+    pub spectrum: (Vec<f64>, Vec<f64>),
+    /// The superhump line of that spectrum.
+    pub light_curve: Option<LightCurveSuperhump>,
+}
+
+impl SuperhumpHistory {
+    /// No samples yet.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Adds the state at `time`: the disk's eccentricity vector in inertial axes and its
+    /// luminosity.
+    ///
+    /// # Panics
+    /// If a value is not finite or `time` does not follow the last sample's.
+    pub fn push(&mut self, time: f64, eccentricity_vector: [f64; 2], luminosity: f64) {
+        assert!(
+            time.is_finite()
+                && eccentricity_vector.iter().all(|v| v.is_finite())
+                && luminosity.is_finite(),
+            "a superhump sample must be finite: t = {time}, e = {eccentricity_vector:?}, L = {luminosity}"
+        );
+        assert!(
+            self.times.last().is_none_or(|&t| time > t),
+            "superhump samples must follow in time: {time} after {:?}",
+            self.times.last()
+        );
+        self.times.push(time);
+        self.vectors.push(eccentricity_vector);
+        self.luminosity.push(luminosity);
+    }
+
+    /// Samples so far.
+    pub fn len(&self) -> usize {
+        self.times.len()
+    }
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.times.is_empty()
+    }
+
+    /// The figures of the run in a binary of angular frequency `orbital_angular_frequency`,
+    /// with `floor` the noise floor of `e`; `None` below 8 samples.
+    pub fn finish(&self, orbital_angular_frequency: f64, floor: f64) -> Option<SuperhumpFigures> {
+        let n = self.times.len();
+        if n < 8 {
+            return None;
+        }
+        let eccentricity: Vec<f64> = self.vectors.iter().map(|v| v[0].hypot(v[1])).collect();
+        let raw: Vec<f64> = self.vectors.iter().map(|v| v[1].atan2(v[0])).collect();
+        let longitude = unwrap_phase(&raw, 1);
+        let growth = eccentricity_growth(&self.times, &eccentricity, floor);
+        let t_end = self.times[n - 1];
+        let t0 = growth.map_or(0.5 * (self.times[0] + t_end), |g| g.window[1]);
+        let from = self.times.partition_point(|&t| t < t0);
+        let phase = from..n;
+        let saturated_eccentricity =
+            eccentricity[phase.clone()].iter().sum::<f64>() / phase.len() as f64;
+        let precession = (phase.len() >= 3)
+            .then(|| apsidal_precession(&self.times[phase.clone()], &raw[phase.clone()]));
+        let excess_from_precession = precession
+            .filter(|p| p.rate < orbital_angular_frequency)
+            .map(|p| precession_period_excess(p.rate, p.rate_error, orbital_angular_frequency));
+        let (spectrum, light_curve) = if phase.len() >= 8 {
+            let (dt, even) = even_series(&self.times[phase.clone()], &self.luminosity[phase]);
+            let s = AmplitudeSpectrum::of_even_series(dt, &even, PADDING);
+            let f_orb = orbital_angular_frequency / std::f64::consts::TAU;
+            let line = light_curve_superhump(&s, f_orb);
+            ((s.frequencies(), s.amplitudes().to_vec()), line)
+        } else {
+            ((Vec::new(), Vec::new()), None)
+        };
+        Some(SuperhumpFigures {
+            times: self.times.clone(),
+            eccentricity,
+            longitude,
+            luminosity: self.luminosity.clone(),
+            floor,
+            growth,
+            saturated: [self.times[from], t_end],
+            saturated_eccentricity,
+            eccentric: saturated_eccentricity > 3.0 * floor,
+            precession,
+            excess_from_precession,
+            spectrum,
+            light_curve,
+        })
+    }
+}
+
+/// `values` at `times` (increasing) put on the even grid of as many points over the same
+/// span, by linear interpolation: the grid's spacing and the values.
+fn even_series(times: &[f64], values: &[f64]) -> (f64, Vec<f64>) {
+    let n = times.len();
+    let dt = (times[n - 1] - times[0]) / (n - 1) as f64;
+    let mut k = 0;
+    let even = (0..n)
+        .map(|j| {
+            let t = times[0] + j as f64 * dt;
+            while k + 2 < n && times[k + 1] < t {
+                k += 1;
+            }
+            let w = ((t - times[k]) / (times[k + 1] - times[k])).clamp(0.0, 1.0);
+            values[k] + w * (values[k + 1] - values[k])
+        })
+        .collect();
+    (dt, even)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::TAU;
+
+    /// A planted run in a binary with Ω_orb = 1: `e` grows as `1e-3 exp(t/30)` to 0.1 and
+    /// stays; the apse turns prograde at `omega` once the disk is eccentric (its longitude
+    /// is noise before); `L = 1 + 0.02 (e / 0.1) cos((1 − ω) t)`. Sampled at 20 per orbit with
+    /// a jitter of up to 0.1 of the spacing, as a run's sampling at step ends gives.
+    fn planted(omega: f64, orbits: f64) -> SuperhumpHistory {
+        let mut h = SuperhumpHistory::new();
+        let spacing = TAU / 20.0;
+        let n = (orbits * 20.0) as usize;
+        for k in 0..n {
+            let t = (k as f64 + 0.1 * ((k * 7919) % 10) as f64 / 10.0) * spacing;
+            let e = (1e-3 * (t / 30.0).exp()).min(0.1);
+            let varpi = 0.3 + omega * t;
+            let l = 1.0 + 0.02 * (e / 0.1) * ((1.0 - omega) * t).cos();
+            h.push(t, [e * varpi.cos(), e * varpi.sin()], l);
+        }
+        h
+    }
+
+    #[test]
+    fn a_planted_superhumping_run_is_measured() {
+        // 150 orbits, ω = 0.058 (ε = 0.0616): the growth rate 1/30 within 5 %; the
+        // saturated phase from the end of the growth window; the precession to 1e-6; the
+        // light curve's ε within its resolution of the precession's and detected.
+        let omega = 0.058;
+        let f = planted(omega, 150.0).finish(1.0, 1e-3).expect("figures");
+        let g = f.growth.expect("growth");
+        assert!((g.rate * 30.0 - 1.0).abs() < 0.05, "{g:?}");
+        assert!((f.saturated[0] - g.window[1]).abs() < 1.0);
+        assert!(f.eccentric && (f.saturated_eccentricity - 0.1).abs() < 0.01);
+        let p = f.precession.expect("precession");
+        assert!((p.rate - omega).abs() < 1e-6, "{p:?}");
+        let from_p = f.excess_from_precession.expect("excess");
+        let lc = f.light_curve.expect("a line");
+        assert!(lc.detected, "{lc:?}");
+        assert!(
+            (lc.excess.epsilon - from_p.epsilon).abs() < lc.excess.error,
+            "{lc:?} {from_p:?}"
+        );
+    }
+
+    #[test]
+    fn a_disk_that_does_not_precess_shows_no_superhump() {
+        // The control: the same run with ω = 0 (its modulation at f_orb) has no superhump line.
+        let f = planted(0.0, 150.0).finish(1.0, 1e-3).expect("figures");
+        assert!(
+            f.light_curve.is_none_or(|l| !l.detected),
+            "{:?}",
+            f.light_curve
+        );
+    }
+
+    #[test]
+    fn even_resampling_is_exact_for_a_line() {
+        let t = [0.0, 0.9, 2.1, 3.0];
+        let (dt, v) = even_series(&t, &t.map(|x| 2.0 * x + 1.0));
+        assert_eq!(dt, 1.0);
+        for (j, y) in v.iter().enumerate() {
+            assert!((y - (2.0 * j as f64 + 1.0)).abs() < 1e-14);
+        }
+    }
+}
