@@ -2,7 +2,7 @@
 //!
 //! The disc's eccentricity vector `E = Σ m_i e_i / Σ m_i`, with the two-body vector
 //! `e_i = [(|v|² − G M₁/r) r − (r·v) v] / G M₁` of each particle from its position and
-//! inertial velocity about the primary ([`disc_eccentricity`], the shared measurement of
+//! inertial velocity about the primary ([`disc_eccentricity`](crate::disc_eccentricity), the shared measurement of
 //! Murray 1996-style SPH discs and of grid cells alike), points to the disc's periastron, at
 //! longitude `ϖ = atan2(E_y, E_x)`. A code in the corotating frame (`Ω_orb = 1`, secondary on
 //! `+x`) measures `ϖ_rot` against rotating axes; the inertial longitude is `ϖ = ϖ_rot + Ω t`.
@@ -18,7 +18,7 @@ use crate::line_fit::{line_fit, slope_standard_error};
 /// The disc eccentricity of particles at corotating positions `(x, y)` about the primary,
 /// with **inertial** velocities `(vx, vy)` in the same (rotating) axes and masses `mass`,
 /// about `G M₁ = gm`, in axes turned by `frame_angle = Ω t` from the inertial ones (0 for an
-/// inertial code): [`disc_eccentricity`] with the vector and its longitude turned to inertial
+/// inertial code): [`disc_eccentricity`](crate::disc_eccentricity) with the vector and its longitude turned to inertial
 /// axes.
 pub fn inertial_disc_eccentricity(
     gm: f64,

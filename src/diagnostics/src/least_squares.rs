@@ -1,7 +1,7 @@
 //! Linear least squares, `min_c ‖A c − y‖₂`, by Householder QR (Golub & Van Loan 2013,
 //! *Matrix Computations*, 4th ed., §5.3.3): the one module of the workspace that calls
 //! `faer`, whose API changes between minor versions. Every fit of the diagnostics (the
-//! straight line of [`crate::line_fit`], and through it the power laws, convergence orders,
+//! straight line of [`crate::line_fit`](fn@crate::line_fit), and through it the power laws, convergence orders,
 //! trends and pattern drifts the program reports) solves its normal problem here.
 
 use faer::Mat;

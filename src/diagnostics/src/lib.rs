@@ -21,14 +21,14 @@
 //! - [`pair_torque`]: the torque particles outside a circle exert on those inside, the
 //!   angular-momentum flux of a particle disk measured in its pair forces.
 //! - [`steadiness`]: whether a time series is quasi-steady over a window (halves, trend and
-//!   last quarter), and [`line_fit`], the least-squares line (and power law) of every fit.
+//!   last quarter), and [`line_fit`](mod@line_fit), the least-squares line (and power law) of every fit.
 //! - [`viscosity_fit`]: the effective viscosity `ν ≥ 0` of a run, fitted to a sequence of
 //!   profiles with its uncertainty, reported as `ν_eff / ν_input`.
 //! - [`conserved`]: total mass, linear momentum and angular momentum, summed
 //!   reproducibly to round-off (the conservation check of the ring test).
 //! - [`eccentricity_vector`]: the mass-weighted eccentricity vector of particles in inertial
 //!   axes (for corotating codes too) and the apsidal precession rate fitted to its phase.
-//! - [`eccentricity_growth`]: the exponential growth rate of e(t) over a growth phase found
+//! - [`eccentricity_growth`](mod@eccentricity_growth): the exponential growth rate of e(t) over a growth phase found
 //!   from the series (above the noise floor, below saturation).
 //! - [`periodogram`]: the Hann-windowed, zero-padded amplitude spectrum of an evenly sampled
 //!   series (realfft) and its strongest line in a band, refined between bins.
@@ -142,3 +142,21 @@ pub use superhump::{
 };
 pub use superhump_history::{SuperhumpFigures, SuperhumpHistory};
 pub use viscosity_fit::{ProfileSample, ViscosityFit, ViscosityFitError, fit_viscosity};
+
+/// Reproducible noise for the tests' planted data.
+#[cfg(test)]
+mod test_noise {
+    /// Uniform deviates in [−1, 1) from a 64-bit LCG (Knuth's MMIX constants): the same
+    /// "noise" on every run.
+    pub(crate) fn deterministic_noise(n: usize, seed: u64) -> Vec<f64> {
+        let mut state = seed;
+        (0..n)
+            .map(|_| {
+                state = state
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                (state >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+            })
+            .collect()
+    }
+}

@@ -105,20 +105,8 @@ pub fn precession_period_excess(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_noise::deterministic_noise;
     use std::f64::consts::TAU;
-
-    /// Uniform deviates in [−1, 1) from a fixed linear congruential sequence.
-    fn noise(n: usize) -> Vec<f64> {
-        let mut state = 0x2545_f491_4f6c_dd1du64;
-        (0..n)
-            .map(|_| {
-                state = state
-                    .wrapping_mul(6_364_136_223_846_793_005)
-                    .wrapping_add(1_442_695_040_888_963_407);
-                (state >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-            })
-            .collect()
-    }
 
     /// A light curve sampled 20 times per orbit (Ω_orb = 1) for `orbits` orbits: a 3 %
     /// modulation at the synodic frequency of a disk precessing at `omega`, its first
@@ -126,7 +114,7 @@ mod tests {
     fn light_curve(omega: f64, orbital: f64, orbits: usize) -> (f64, Vec<f64>) {
         let dt = TAU / 20.0;
         let n = 20 * orbits;
-        let e = noise(n);
+        let e = deterministic_noise(n, 0x2545_f491_4f6c_dd1d);
         let l = (0..n)
             .map(|k| {
                 let t = k as f64 * dt;

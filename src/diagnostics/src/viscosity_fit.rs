@@ -524,6 +524,7 @@ mod tests {
     use super::*;
     use crate::profile::RadialBins;
     use crate::ring::{GaussianRing, InnerBoundary};
+    use crate::test_noise::deterministic_noise;
 
     const NU_TRUE: f64 = 2.5e-4;
 
@@ -537,20 +538,6 @@ mod tests {
 
     fn model(r: f64, nu: f64, t: f64) -> f64 {
         seed_ring().surface_density(r, nu, t, InnerBoundary::ZeroTorque)
-    }
-
-    /// Uniform deviates in [−1, 1) from a 64-bit LCG (Knuth's MMIX constants): the
-    /// same "noise" on every run.
-    fn deterministic_noise(n: usize, seed: u64) -> Vec<f64> {
-        let mut state = seed;
-        (0..n)
-            .map(|_| {
-                state = state
-                    .wrapping_mul(6364136223846793005)
-                    .wrapping_add(1442695040888963407);
-                (state >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-            })
-            .collect()
     }
 
     /// Profiles at τ = 12νt/r0² = 0, 0.0125, …, 0.1 in 150 bins over [0.3, 1.5],
