@@ -7,18 +7,24 @@
 //! of `ln e(t)` by least squares over the growth phase, which is read from the series itself:
 //!
 //! - the saturated level `e_sat` is the median of the last quarter of the samples;
-//! - the phase ends at the first sample with `e ≥ e_sat / 4`, before saturation bends the
-//!   curve much (for a logistic curve the local rate there is still 3/4 of λ);
+//! - the phase ends where `e` last rises through `e_sat / 4` (the first sample of the final
+//!   stretch at or above it), before saturation bends the curve much (for a logistic curve the
+//!   local rate there is still 3/4 of λ), and after any early transient that crossed it;
 //! - it begins after the last earlier sample at or below `max(3 e_floor, e_sat / 100)`, where
 //!   `e_floor` is the rms of the measurement's noise (for `N` particles, the shot-noise floor
 //!   of the eccentricity vector), so that noise is not fitted as growth: a noise vector of
 //!   random phase adds to the mode's in quadrature, raising `ln e` by `e_floor² / 2e²`, 6 %
 //!   at the window's start.
 //!
-//! The fit needs at least 5 samples spanning at least one e-fold; otherwise there is no growth
-//! to report. Its uncertainty is the slope's standard error from the residuals.
+//! The fit needs at least 5 samples spanning at least one e-fold, and `ln e` within
+//! [`MAX_RMS`] of the line (an exponential, not an oscillation or a step); otherwise there is
+//! no growth to report. Its uncertainty is the slope's standard error from the residuals.
 
 use crate::line_fit::{line_fit, slope_standard_error};
+
+/// The largest rms residual of `ln e` about the fitted line for the phase to count as
+/// exponential growth.
+pub const MAX_RMS: f64 = 0.2;
 
 /// The fitted growth of an eccentricity series.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -51,7 +57,11 @@ pub fn eccentricity_growth(times: &[f64], e: &[f64], floor: f64) -> Option<Eccen
     let mut last_quarter: Vec<f64> = e[n - n / 4..].to_vec();
     last_quarter.sort_by(f64::total_cmp);
     let saturation = last_quarter[last_quarter.len() / 2];
-    let end = e.iter().position(|&v| v >= saturation / 4.0)?;
+    let quarter = saturation / 4.0;
+    let end = e.iter().rposition(|&v| v < quarter).map_or(0, |i| i + 1);
+    if end >= n || e[end] < quarter {
+        return None;
+    }
     let low = (3.0 * floor).max(saturation / 100.0);
     let start = e[..end]
         .iter()
@@ -63,6 +73,9 @@ pub fn eccentricity_growth(times: &[f64], e: &[f64], floor: f64) -> Option<Eccen
         return None;
     }
     let fit = line_fit(&t, &ln_e);
+    if fit.rms > MAX_RMS {
+        return None;
+    }
     Some(EccentricityGrowth {
         rate: fit.slope,
         rate_error: slope_standard_error(&t, &fit),
@@ -117,6 +130,30 @@ mod tests {
         let ln_e: Vec<f64> = e.iter().map(|v| v.ln()).collect();
         let whole = line_fit(&t, &ln_e).slope;
         assert!(whole < 0.75 * 0.05, "{whole}");
+    }
+
+    #[test]
+    fn an_early_transient_is_not_taken_for_the_growth() {
+        // A disk laid on circular orbits first swings to the tide's forced eccentricity: here
+        // 0.04 |sin(t/2)| e^{−t/5}, above e_sat/4 = 0.0125 for its first few samples. The
+        // growth e = 1e-4 e^{0.05 t}, capped at 0.05, rises through e_sat/4 at t = 97: the fit
+        // takes the phase that ends there and finds 0.05 within 3 %. Ending at the first
+        // crossing instead, the control, would fit the transient.
+        let (t, e): (Vec<f64>, Vec<f64>) = (0..400)
+            .map(|k| {
+                let t = 0.5 * k as f64;
+                let forced = 0.04 * (0.5 * t).sin().abs() * (-t / 5.0).exp();
+                (t, forced + (1e-4 * (0.05 * t).exp()).min(0.05))
+            })
+            .unzip();
+        let g = eccentricity_growth(&t, &e, 0.0).expect("growth");
+        assert!((g.rate / 0.05 - 1.0).abs() < 0.03, "{g:?}");
+        assert!(
+            g.window[0] > 20.0 && (g.window[1] - 96.6).abs() < 1.0,
+            "{g:?}"
+        );
+        let first = e.iter().position(|&v| v >= 0.0125).unwrap();
+        assert!(t[first] < 5.0);
     }
 
     #[test]
