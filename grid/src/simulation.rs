@@ -392,8 +392,16 @@ impl Simulation {
                 shear: KinematicViscosity::Constant(nu),
                 bulk,
             }),
-            Viscosity::PowerLaw { nu0, index, bulk } => Some(ViscosityModel {
-                shear: KinematicViscosity::PowerLaw { nu0, index },
+            Viscosity::PowerLaw {
+                nu0,
+                index,
+                radius,
+                bulk,
+            } => Some(ViscosityModel {
+                shear: KinematicViscosity::PowerLaw {
+                    nu0: nu0 * radius.powf(-index),
+                    index,
+                },
                 bulk,
             }),
             Viscosity::Alpha { alpha, bulk } => Some(ViscosityModel {

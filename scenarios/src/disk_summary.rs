@@ -316,6 +316,24 @@ pub(crate) fn push_superhump(summary: &mut Summary, s: &SuperhumpFigures) {
         "longitude of periastron of that vector in inertial axes, unwrapped",
     );
     summary.push(
+        "superhump_free_eccentricity",
+        s.free_eccentricity.clone(),
+        "1",
+        "e_free(t): the length of e_vec less the tide's forced vector (its mean in the binary frame over one synodic period); null within half a period of the ends",
+    );
+    summary.push(
+        "superhump_free_periastron_longitude",
+        s.free_longitude.clone(),
+        "rad",
+        "longitude of periastron of the free vector in inertial axes, unwrapped",
+    );
+    summary.push(
+        "forced_eccentricity",
+        s.forced_eccentricity,
+        "1",
+        "mean length of the forced vector (fixed in the binary frame) over the saturated phase",
+    );
+    summary.push(
         "eccentricity_noise_floor",
         s.floor,
         "1",
@@ -326,7 +344,7 @@ pub(crate) fn push_superhump(summary: &mut Summary, s: &SuperhumpFigures) {
             "eccentricity_growth_rate",
             g.rate,
             "1/T",
-            "d ln e / dt fitted over the growth phase (from 3 noise floors or e_sat/100 to e_sat/4)",
+            "d ln e_free / dt fitted over the growth phase (from 3 noise floors or e_sat/100 to e_sat/4)",
         );
         summary.push(
             "eccentricity_growth_rate_error",
@@ -357,7 +375,7 @@ pub(crate) fn push_superhump(summary: &mut Summary, s: &SuperhumpFigures) {
         "saturated_eccentricity",
         s.saturated_eccentricity,
         "1",
-        "mean e over the saturated phase",
+        "mean e_free over the saturated phase",
     );
     summary.push(
         "eccentric",
@@ -370,7 +388,7 @@ pub(crate) fn push_superhump(summary: &mut Summary, s: &SuperhumpFigures) {
             "precession_rate",
             p.rate,
             "rad/T",
-            "d varpi / dt over the saturated phase, inertial (> 0 prograde)",
+            "d varpi / dt of the free vector over the saturated phase, inertial (> 0 prograde)",
         );
         summary.push(
             "precession_rate_error",

@@ -18,13 +18,23 @@
 //! Lagrangian rings whose spacing grows past any fixed annulus width, and this removes that
 //! aliasing without biasing the comparison. `w` is the smoothing length h for particles and
 //! four radial cells for a mesh; the mesh's Σ(r) is compared cell by cell, unsmoothed.
+//!
+//! A viscosity that varies as a power of radius, `ν = ν(r0) (R/r0)^n` (`power-law`, or
+//! `alpha` with n = 3/2), is compared with the ring solution for that ν (Lynden-Bell &
+//! Pringle 1974, §3; ν ∝ R^n as a Bessel function of order 1/(4 − 2n)), and the fitted
+//! parameter is ν(r0). The torque the pair forces apply is then also read as a profile
+//! across the ring's core, whose log-slope is the measured n.
 
 use roche_diagnostics::gauss_hermite::GaussHermite;
 use roche_diagnostics::guiding_centre::guiding_centre_radii;
+use roche_diagnostics::log_log_slope;
 use roche_diagnostics::pair_torque::torque_through_circles;
 use roche_diagnostics::profile::{RadialBins, l1_error};
 use roche_diagnostics::quadrature::GaussLegendre;
-use roche_diagnostics::ring::{GAUSSIAN_RING_NODES, InnerBoundary, convolve_initial_profile};
+use roche_diagnostics::ring::{
+    GAUSSIAN_RING_NODES, InnerBoundary, convolve_initial_profile,
+    convolve_initial_profile_power_law,
+};
 use roche_diagnostics::smoothed_profile::{
     smooth_profile, smoothed_radial_density, smoothed_surface_density,
 };
@@ -114,10 +124,13 @@ pub struct RingAnalysis {
     pub position: ViscosityMeasurement,
     /// The fit to Σ(r_g), the mass binned by guiding-centre radius.
     pub guiding: ViscosityMeasurement,
+    /// The power-law index n of the compared ν ∝ R^n (0 for a constant ν).
+    pub index: f64,
     /// Particles with their forces: at each snapshot, the viscosity the pair forces apply,
     /// `ν_G = G / (3π Σ R² Ω)` with `G` the torque through R (roche-diagnostics
-    /// `pair_torque`), Σ-weighted over the ring's core `|R − r0| ≤ l`.
-    pub torque_viscosity: Option<Vec<f64>>,
+    /// `pair_torque`), over the ring's core `|R − r0| ≤ l`: its Σ-weighted mean ratio to the
+    /// compared `ν(R)`, and the log-slope `d ln ν_G / d ln R`.
+    pub torque_viscosity: Option<Vec<CoreTorque>>,
     /// Snapshot times.
     pub times: Vec<f64>,
     /// `12 ν_predicted t / r0²` at each snapshot.
@@ -136,6 +149,8 @@ pub struct AnalyticRing {
     r0: f64,
     width: f64,
     half_extent: f64,
+    /// The power-law index n of ν ∝ R^n; the model's ν parameter is ν(r0).
+    index: f64,
     rule: GaussLegendre,
     /// Radial smoothing width of the compared profiles (`None`: unsmoothed).
     smoothing: Option<f64>,
@@ -143,19 +158,34 @@ pub struct AnalyticRing {
 }
 
 impl AnalyticRing {
-    /// Σ(r, t) for viscosity ν: the LBP Green's function (zero torque at the origin)
-    /// convolved with the Gaussian as laid down, `r0 ± truncate · l`.
+    /// Σ(r, t) for the viscosity `ν (R/r0)^n`: the LBP Green's function (zero torque at the
+    /// origin) convolved with the Gaussian as laid down, `r0 ± truncate · l`.
     pub fn surface_density(&self, r: f64, nu: f64, t: f64) -> f64 {
         let (s0, r0, l) = (self.sigma0, self.r0, self.width);
-        convolve_initial_profile(
-            |rr| s0 * (-((rr - r0) / l).powi(2)).exp(),
-            (r0 - self.half_extent)..(r0 + self.half_extent),
-            &self.rule,
-            r,
-            nu,
-            t,
-            InnerBoundary::ZeroTorque,
-        )
+        let initial = |rr: f64| s0 * (-((rr - r0) / l).powi(2)).exp();
+        let support = (r0 - self.half_extent)..(r0 + self.half_extent);
+        if self.index == 0.0 {
+            convolve_initial_profile(
+                initial,
+                support,
+                &self.rule,
+                r,
+                nu,
+                t,
+                InnerBoundary::ZeroTorque,
+            )
+        } else {
+            convolve_initial_profile_power_law(
+                initial,
+                support,
+                &self.rule,
+                r,
+                nu * r0.powf(-self.index),
+                self.index,
+                t,
+                InnerBoundary::ZeroTorque,
+            )
+        }
     }
 
     /// Σ(r, t) smoothed radially like the measured profiles.
@@ -174,9 +204,9 @@ impl AnalyticRing {
 
 /// The ring measurement for a Gaussian-ring scene about a point mass, compared with the
 /// scene's reference viscosity (`diagnostics.reference_viscosity`, or its own constant or
-/// SPH linear ν), or `None` when the scene is not a ring test or has no such ν.
+/// SPH linear ν, or its ν(r0) for a power law in radius), or `None` when the scene is not a
+/// ring test or has no such ν.
 pub fn analyse(scene: &Scene, profiles: RingProfiles<'_>) -> Option<RingAnalysis> {
-    let nu_reference = scene.reference_viscosity()?;
     let Disk::GaussianRing {
         sigma0,
         r0,
@@ -190,6 +220,18 @@ pub fn analyse(scene: &Scene, profiles: RingProfiles<'_>) -> Option<RingAnalysis
     let Gravity::PointMass { gm } = scene.gravity else {
         return None;
     };
+    let c2 = scene.eos.sound_speed.map_or(0.0, |c| c * c);
+    let nu_reference = scene
+        .reference_viscosity()
+        .or_else(|| scene.kinematic_viscosity(r0, c2))?;
+    let index = scene
+        .diagnostics
+        .reference_index
+        .unwrap_or_else(|| scene.viscosity_index());
+    if index >= 2.0 {
+        // The ring solution needs n < 2 (the order 1/(4 − 2n) diverges at n = 2).
+        return None;
+    }
     let method = match profiles {
         RingProfiles::Particles { .. } => "SPH",
         RingProfiles::Mesh { .. } => "grid",
@@ -199,6 +241,7 @@ pub fn analyse(scene: &Scene, profiles: RingProfiles<'_>) -> Option<RingAnalysis
         r0,
         width,
         half_extent: truncate * width,
+        index,
         rule: GaussLegendre::new(GAUSSIAN_RING_NODES),
         smoothing,
         smoothing_rule: GaussHermite::new(SMOOTHING_NODES),
@@ -239,7 +282,10 @@ pub fn analyse(scene: &Scene, profiles: RingProfiles<'_>) -> Option<RingAnalysis
                     snaps
                         .iter()
                         .zip(&by_position)
-                        .map(|(s, sigma)| core_torque_viscosity(s, sigma, &centres, gm, r0, width))
+                        .map(|(s, sigma)| {
+                            let nu_model = |r: f64| nu_reference * (r / r0).powf(index);
+                            core_torque(s, sigma, &centres, gm, r0, width, nu_model)
+                        })
                         .collect(),
                 );
             }
@@ -346,6 +392,7 @@ pub fn analyse(scene: &Scene, profiles: RingProfiles<'_>) -> Option<RingAnalysis
     };
     Some(RingAnalysis {
         nu_predicted: nu_reference,
+        index,
         method,
         position: measure(&position),
         guiding: measure(&guiding),
@@ -361,26 +408,44 @@ pub fn analyse(scene: &Scene, profiles: RingProfiles<'_>) -> Option<RingAnalysis
     })
 }
 
-/// `ν_G = G / (3π Σ R² Ω)` over the bins `|R − r0| ≤ l`, Σ-weighted:
-/// `Σ_k G_k / (3π R_k² Ω_k) / Σ_k Σ_k`.
-fn core_torque_viscosity(
+/// The viscosity the pair forces apply across a ring's core, at one snapshot.
+#[derive(Clone, Copy, Debug)]
+pub struct CoreTorque {
+    /// `Σ_k Σ_k ν_G,k / ν(R_k) / Σ_k Σ_k`: the Σ-weighted mean of the applied over the compared
+    /// viscosity.
+    pub ratio: f64,
+    /// The least-squares slope of `ln ν_G` against `ln R` over the core bins: the measured n.
+    pub index: f64,
+}
+
+/// `ν_G,k = G_k / (3π Σ_k R_k² Ω_k)` over the bins `|R − r0| ≤ l`, with `G` the torque through
+/// `R_k`: its Σ-weighted ratio to `nu_model` and its log-slope ([`CoreTorque`]).
+fn core_torque(
     s: &RingSnapshot,
     sigma: &[f64],
     centres: &[f64],
     gm: f64,
     r0: f64,
     width: f64,
-) -> f64 {
+    nu_model: impl Fn(f64) -> f64,
+) -> CoreTorque {
     let torque = torque_through_circles(&s.x, &s.y, &s.ax, &s.ay, &s.mass, centres);
-    let (mut flux, mut weight) = (0.0, 0.0);
+    let (mut ratio, mut weight) = (0.0, 0.0);
+    let (mut radii, mut applied) = (Vec::new(), Vec::new());
     for ((&r, &g), &sig) in centres.iter().zip(&torque).zip(sigma) {
         if (r - r0).abs() <= width {
             let omega = (gm / (r * r * r)).sqrt();
-            flux += g / (3.0 * std::f64::consts::PI * r * r * omega);
+            let nu_g = g / (3.0 * std::f64::consts::PI * sig * r * r * omega);
+            ratio += sig * nu_g / nu_model(r);
             weight += sig;
+            radii.push(r);
+            applied.push(nu_g);
         }
     }
-    flux / weight
+    CoreTorque {
+        ratio: ratio / weight,
+        index: log_log_slope(&radii, &applied),
+    }
 }
 
 impl RingAnalysis {
@@ -405,7 +470,9 @@ impl RingAnalysis {
             "nu_predicted",
             self.nu_predicted,
             "L2 T-1",
-            if self.method == "SPH" {
+            if self.index != 0.0 {
+                "nu(r0) of the scene's nu(R) = nu(r0) (R/r0)^n (SPH: zeta_a = 8 nu(R_a) / (c h_a))"
+            } else if self.method == "SPH" {
                 "zeta c h / 8: the continuum shear viscosity of the linear term (Murray 1996, MNRAS 279, 402)"
             } else {
                 "the explicit kinematic viscosity of the scene"
@@ -432,8 +499,27 @@ impl RingAnalysis {
             "M L-2",
             "largest measured Sigma at each snapshot",
         );
-        if let Some(nu) = &self.torque_viscosity {
-            let ratio: Vec<f64> = nu.iter().map(|nu| nu / self.nu_predicted).collect();
+        s.push(
+            "viscosity_index",
+            self.index,
+            "1",
+            "n of the compared nu(R) = nu_predicted (R/r0)^n (0: constant)",
+        );
+        if let Some(core) = &self.torque_viscosity {
+            let ratio: Vec<f64> = core.iter().map(|c| c.ratio).collect();
+            let index: Vec<f64> = core.iter().map(|c| c.index).collect();
+            s.push(
+                "torque.index",
+                index.iter().sum::<f64>() / index.len() as f64,
+                "1",
+                "mean over the snapshots of torque.index_per_snapshot",
+            );
+            s.push(
+                "torque.index_per_snapshot",
+                index,
+                "1",
+                "least-squares slope of ln nu_G against ln R over |R - r0| <= l, nu_G = G / (3 pi Sigma R^2 Omega) with G the torque of the pair forces through R",
+            );
             s.push(
                 "torque.nu_ratio",
                 ratio.iter().sum::<f64>() / ratio.len() as f64,
@@ -444,7 +530,7 @@ impl RingAnalysis {
                 "torque.nu_ratio_per_snapshot",
                 ratio,
                 "1",
-                "the viscosity the pair forces apply, G / (3 pi Sigma R^2 Omega) with G the torque through R, Sigma-weighted over |R - r0| <= l, / nu_predicted",
+                "the viscosity the pair forces apply, G / (3 pi Sigma R^2 Omega) with G the torque through R, over the compared nu(R), Sigma-weighted over |R - r0| <= l",
             );
         }
         let smoothing = if self.method == "SPH" {

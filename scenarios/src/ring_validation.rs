@@ -7,6 +7,12 @@
 //!   switch on (β = 2, and β = 0 to separate the switch from the quadratic term), beside the
 //!   seed's linear term and no viscosity, each measured by the fit and by the torque in the
 //!   particle pairs (roche-diagnostics `pair_torque`).
+//! - `ring-viscosity-profile`: the thin-disk ring under a prescribed ν(R) = ν(r0) (R/r0)^n,
+//!   Whitehurst's (1988, MNRAS 232, 35) n = −3/2 and the α-disk's n = 1/2 (SPH through
+//!   `ζ_a = 8 ν(R_a)/(c h_a)`, grid through its stress), each fitted with the ring solution for
+//!   that n (Lynden-Bell & Pringle 1974) at equal ν(r0) beside the constant-ν ring; the controls
+//!   are the n = −3/2 ring measured against the constant-ν solution, and the constant ring's
+//!   torque profile held against the n = −3/2 target.
 //! - `ring-spreading-no-viscosity`, `ring-spreading-grid-no-viscosity`: the seed's ring
 //!   (SPH, and the grid's twin) started from the same Lynden-Bell & Pringle drift with no
 //!   viscosity at all: the controls of `ring-spreading`, `ring-spreading-grid` and
@@ -106,7 +112,19 @@ fn push_run(out: &mut Summary, prefix: &str, run: &Summary) {
             "1",
             "the viscosity the pair forces apply, G / (3 pi Sigma R^2 Omega) over the ring's core, / the nominal nu, mean over the snapshots",
         );
+        out.push(
+            format!("{prefix}.torque.index"),
+            number(run, "torque.index"),
+            "1",
+            "d ln nu_G / d ln R of that applied viscosity across the core, mean over the snapshots",
+        );
     }
+    out.push(
+        format!("{prefix}.fit_residual_rms"),
+        number(run, "guiding.fit_residual_rms"),
+        "M L-2",
+        "RMS residual of the guiding-centre fit over all bins and snapshots (the ring's peak is 1)",
+    );
     for (name, what) in [
         (
             "guiding.nu_ratio",
@@ -317,6 +335,75 @@ pub fn monaghan_figures(quick: bool, dir: &Path) -> Result<Summary, Failure> {
         "1",
         "the pairs' torque viscosity over the fitted one, Monaghan's switch on: 1 if the ring spreads by a shear stress",
     );
+    Ok(out)
+}
+
+/// `ν(r0)` of the thin-disk rings: the constant ν of both scenes (`ζ c h / 8` = 5e-5 for SPH).
+const PROFILE_NU: f64 = 5e-5;
+
+/// The indices n of `ring-viscosity-profile`: Whitehurst's and the α-disk's.
+const PROFILE_INDICES: [(&str, f64); 2] = [("whitehurst", -1.5), ("alpha_like", 0.5)];
+
+/// `ring-viscosity-profile`: both solvers' thin-disk ring under ν ∝ R^n, n = −3/2 and 1/2,
+/// normalised to ν(r0) = 5e-5, beside the same ring with that constant ν, and the n = −3/2
+/// ring measured against the constant-ν solution (the control).
+pub fn profile_figures(quick: bool, dir: &Path) -> Result<Summary, Failure> {
+    let origin = "validation problem ring-viscosity-profile";
+    let (t1, snaps) = duration(quick);
+    let mut out = Summary::new();
+    for solver in [Solver::Sph, Solver::Grid] {
+        let label = solver.label();
+        // SPH carries the linear term's bulk part (5/3); the grid's scene has none.
+        let bulk = match solver {
+            Solver::Sph => roche_scene::SPH_LINEAR_BULK,
+            Solver::Grid => 0.0,
+        };
+        let r0 = 0.85;
+        let mut cases: Vec<(String, String, Option<f64>)> = PROFILE_INDICES
+            .iter()
+            .map(|&(name, n)| {
+                (
+                    name.to_string(),
+                    format!(
+                        "viscosity={{kind=\"power-law\", nu0={PROFILE_NU:e}, index={n}, radius={r0}, bulk={bulk:?}}}"
+                    ),
+                    None,
+                )
+            })
+            .collect();
+        cases.push((
+            "constant".into(),
+            format!("viscosity={{kind=\"constant\", nu={PROFILE_NU:e}, bulk={bulk:?}}}"),
+            None,
+        ));
+        cases.push((
+            "whitehurst_as_constant".into(),
+            cases[0].1.clone(),
+            Some(0.0),
+        ));
+        for (name, viscosity, reference_index) in cases {
+            let set = vec![
+                format!("name=\"{label}-{name}\""),
+                viscosity,
+                format!("run.t_end={t1}"),
+                format!("run.snapshots={snaps}"),
+            ];
+            let mut scene = parse(solver.scene(), origin, &set)?;
+            scene.diagnostics.reference_index = reference_index;
+            let run = run_scene(&scene, origin, &dir.join(format!("{label}-{name}")), false)?;
+            push_run(&mut out, &format!("{label}.{name}"), &run.summary);
+        }
+        for (name, _) in PROFILE_INDICES {
+            let over = number(&out, &format!("{label}.{name}.nu_ratio"))
+                / number(&out, &format!("{label}.constant.nu_ratio"));
+            out.push(
+                format!("{label}.{name}.over_constant"),
+                over,
+                "1",
+                "its fitted nu(r0) / the constant-nu ring's fitted nu (guiding-centre fits, same resolution)",
+            );
+        }
+    }
     Ok(out)
 }
 

@@ -14,12 +14,25 @@ pub use crate::run_loop::RunOutcome;
 pub fn check_command(path: &Path, set: &[String]) -> Result<ExitCode, Failure> {
     let scene = Scene::from_path(path, set).map_err(|e| Failure::User(e.to_string()))?;
     print!("{}", scene.to_toml());
-    if let Some(nu) = scene.nominal_viscosity() {
-        if scene.sph.is_some() {
-            println!("# nominal shear viscosity zeta c h / 8 = {nu:.6e}");
-        } else {
-            println!("# shear viscosity nu = {nu:.6e}");
+    let c2 = scene.eos.sound_speed.map_or(0.0, |c| c * c);
+    let law = scene.kinematic_viscosity(1.0, c2);
+    match (scene.sph.as_ref(), law, scene.nominal_viscosity()) {
+        (Some(sph), Some(nu1), _) => {
+            let n = scene.viscosity_index();
+            let zeta = 8.0 * nu1 / (scene.eos.sound_speed.unwrap_or(f64::NAN) * sph.h);
+            println!(
+                "# SPH: nu(r) = {nu1:.6e} r^{n} (r from the central mass) carried by the linear \
+                 term, zeta_a = 8 nu(r_a) / (c h_a) per particle ({zeta:.6e} at r = 1, h = sph.h), \
+                 pair mean; its bulk part is nu [lap v + 2 grad div v] (bulk = 5/3)"
+            );
         }
+        (Some(_), None, Some(nu)) => println!("# nominal shear viscosity zeta c h / 8 = {nu:.6e}"),
+        (None, Some(nu1), _) if scene.viscosity_index() != 0.0 => println!(
+            "# shear viscosity nu(r) = {nu1:.6e} r^{} (at c = eos.sound_speed)",
+            scene.viscosity_index()
+        ),
+        (None, _, Some(nu)) => println!("# shear viscosity nu = {nu:.6e}"),
+        _ => {}
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -1,6 +1,7 @@
-//! `superhump.png` of a binary run: the disk's eccentricity `e(t)` (log scale, with its noise
-//! floor, the growth phase and its fitted exponential), the longitude of periastron `ϖ(t)`
-//! (with the precession fitted over the saturated phase), and the light curve's amplitude
+//! `superhump.png` of a binary run: the disk's eccentricity `e(t)` and its free part `e_free(t)`
+//! with the tide's forced vector removed (log scale, with the noise floor, the growth phase
+//! and its fitted exponential), the longitude of periastron `ϖ(t)` of both (with the
+//! precession fitted to the free vector's over the saturated phase), and the light curve's amplitude
 //! spectrum over the saturated phase against `f / f_orb`, with the orbital frequency, the
 //! superhump frequency the precession implies and the line found marked.
 
@@ -30,6 +31,21 @@ pub(crate) fn superhump(path: &Path, title: &str, s: &SuperhumpFigures) -> Resul
         ));
     }
     let (t_lo, t_hi) = (s.times[0], s.times[n - 1]);
+    // The free part exists away from the record's ends only (NaN there).
+    let free: Vec<(f64, f64)> = s
+        .times
+        .iter()
+        .copied()
+        .zip(s.free_eccentricity.iter().copied())
+        .filter(|p| p.1.is_finite())
+        .collect();
+    let free_turns: Vec<(f64, f64)> = s
+        .times
+        .iter()
+        .copied()
+        .zip(s.free_longitude.iter().map(|v| v / TAU))
+        .filter(|p| p.1.is_finite())
+        .collect();
     let positive = s.eccentricity.iter().copied().filter(|&e| e > 0.0);
     let e_hi = positive.clone().fold(s.floor, f64::max) * 2.0;
     let e_lo = positive
@@ -42,6 +58,7 @@ pub(crate) fn superhump(path: &Path, title: &str, s: &SuperhumpFigures) -> Resul
             .map_err(|e| e.to_string())?;
         let panels = root.split_evenly((3, 1));
         let blue = colour(0, 3);
+        let green = colour(1, 3);
         let red = colour(2, 3);
 
         let mut top = ChartBuilder::on(&panels[0])
@@ -64,11 +81,11 @@ pub(crate) fn superhump(path: &Path, title: &str, s: &SuperhumpFigures) -> Resul
                 blue.mix(0.12).filled(),
             )))
             .map_err(|e| e.to_string())?;
-            let i1 = s.times.partition_point(|&t| t < t1).min(n - 1);
-            let e1 = s.eccentricity[i1];
+            let i1 = free.partition_point(|&(t, _)| t < t1).min(free.len() - 1);
+            let (t_1, e1) = free[i1];
             let fit = (0..=40).map(|k| {
                 let t = t0 + (t1 - t0) * k as f64 / 40.0;
-                (t, e1 * (g.rate * (t - s.times[i1])).exp())
+                (t, e1 * (g.rate * (t - t_1)).exp())
             });
             top.draw_series(LineSeries::new(fit, red.stroke_width(2)))
                 .map_err(|e| e.to_string())?
@@ -87,8 +104,18 @@ pub(crate) fn superhump(path: &Path, title: &str, s: &SuperhumpFigures) -> Resul
             blue.stroke_width(2),
         ))
         .map_err(|e| e.to_string())?
-        .label("e")
+        .label("e (forced and free)")
         .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], blue));
+        top.draw_series(LineSeries::new(
+            free.iter().map(|&(t, e)| (t, e.max(e_lo))),
+            green.stroke_width(2),
+        ))
+        .map_err(|e| e.to_string())?
+        .label(format!(
+            "e_free (forced part, {:.4}, removed)",
+            s.forced_eccentricity
+        ))
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], green));
         top.draw_series(DashedLineSeries::new(
             [(t_lo, s.floor), (t_hi, s.floor)],
             6,
@@ -103,6 +130,7 @@ pub(crate) fn superhump(path: &Path, title: &str, s: &SuperhumpFigures) -> Resul
         let turns: Vec<f64> = s.longitude.iter().map(|v| v / TAU).collect();
         let (w_lo, w_hi) = turns
             .iter()
+            .chain(free_turns.iter().map(|p| &p.1))
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
                 (a.min(v), b.max(v))
             });
@@ -135,7 +163,14 @@ pub(crate) fn superhump(path: &Path, title: &str, s: &SuperhumpFigures) -> Resul
                 s.times.iter().copied().zip(turns.iter().copied()),
                 blue.stroke_width(2),
             ))
-            .map_err(|e| e.to_string())?;
+            .map_err(|e| e.to_string())?
+            .label("e")
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], blue));
+        middle
+            .draw_series(LineSeries::new(free_turns, green.stroke_width(2)))
+            .map_err(|e| e.to_string())?
+            .label("e_free")
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], green));
         if let Some(p) = &s.precession {
             middle
                 .draw_series(PointSeries::of_element(
@@ -146,14 +181,14 @@ pub(crate) fn superhump(path: &Path, title: &str, s: &SuperhumpFigures) -> Resul
                 ))
                 .map_err(|e| e.to_string())?
                 .label(format!(
-                    "saturated phase: omega = {:.4} +- {:.4} Omega_orb",
+                    "saturated phase: omega = {:.4} +- {:.4} Omega_orb (e_free)",
                     p.rate, p.rate_error
                 ))
                 .legend(move |(x, y)| {
                     Rectangle::new([(x, y - 6), (x + 24, y + 6)], red.mix(0.3).filled())
                 });
-            draw_legend(&mut middle, SeriesLabelPosition::UpperLeft)?;
         }
+        draw_legend(&mut middle, SeriesLabelPosition::UpperLeft)?;
 
         let (f, a) = (&s.spectrum.0, &s.spectrum.1);
         let f_orb = 1.0 / TAU;

@@ -13,7 +13,8 @@
 //!   of ν (its spreading is set by the start).
 //!
 //! The measurements of ν, `ring-viscosity-response` (ν × 0.5, 1, 2 and off, both solvers),
-//! `ring-viscosity-monaghan` and `ring-viscosity-resolution`, in their quick forms.
+//! `ring-viscosity-monaghan`, `ring-viscosity-resolution` and `ring-viscosity-profile` (ν ∝ R^n
+//! through a per-particle ζ, and the grid's), in their quick forms.
 
 use roche_io::{FigureValue, ParticleSnapshot, read_summary};
 mod common;
@@ -134,6 +135,7 @@ fn quick_viscosity_measurements_pass() {
             "ring-viscosity-response",
             "ring-viscosity-monaghan",
             "ring-viscosity-resolution",
+            "ring-viscosity-profile",
             "ring-spreading-no-viscosity",
         ],
     );

@@ -28,6 +28,9 @@ pub(crate) struct ForceInputs<'a> {
     pub mass: &'a [f64],
     pub h: &'a [f64],
     pub density: &'a [f64],
+    /// Each particle's linear coefficient `ζ_a` when the viscosity form sets one per particle
+    /// (`ArtificialViscosity::PER_PARTICLE`); empty otherwise.
+    pub zeta: &'a [f64],
     /// Block steps: the particles evaluated, in increasing order (the others keep their
     /// outputs).
     pub active: Option<&'a [u32]>,
@@ -116,6 +119,12 @@ fn particle_force<
     );
     let press_a = if PRESSURE { c2 / rhoa } else { 0.0 };
     let (mut ax, mut ay, mut du, mut mu_max) = (0.0, 0.0, 0.0, 0.0f64);
+    let zeta_a = if V::PER_PARTICLE {
+        inp.zeta[a]
+    } else {
+        visc.particle_zeta(xa, ya, ha, c)
+    };
+    let mut zeta_max = zeta_a;
     let mut count = 0u64;
     let mut dt_neighbour = f64::INFINITY;
     // Uniform h: one support for all. Otherwise the larger of the pair's supports; the
@@ -161,7 +170,14 @@ fn particle_force<
             if !V::IS_ZERO {
                 let vdotr = (vxa - inp.vx[b]) * dx + (vya - inp.vy[b]) * dy;
                 let rhobar = 0.5 * (rhoa + inp.density[b]);
-                let (pi, mu) = visc.pi(vdotr, r2, hbar, c, rhobar);
+                let zeta = if V::PER_PARTICLE {
+                    let z = 0.5 * (zeta_a + inp.zeta[b]);
+                    zeta_max = zeta_max.max(z);
+                    z
+                } else {
+                    zeta_a
+                };
+                let (pi, mu) = visc.pi(zeta, vdotr, r2, hbar, c, rhobar);
                 coeff += pi;
                 du += inp.mass[b] * pi * vdotr * gr;
                 mu_max = mu_max.max(-mu);
@@ -176,7 +192,7 @@ fn particle_force<
         ax += gx;
         ay += gy;
     }
-    let signal = pressure_signal + visc.signal_speed(c, mu_max);
+    let signal = pressure_signal + visc.signal_speed(zeta_max, c, mu_max);
     let dt_courant = if signal > 0.0 {
         params.courant * ha / signal
     } else {

@@ -43,8 +43,8 @@ pub use neighbours::CellList;
 pub use particles::Particles;
 pub use setup::initial_particles;
 pub use simulation::{
-    ExternalGravity, OpenBoundaries, Physics, Simulation, SmoothingLength, StepReport,
-    ViscosityForm,
+    ExternalGravity, OpenBoundaries, Physics, RADIAL_LINEAR_ETA, Simulation, SmoothingLength,
+    StepReport, ViscosityForm,
 };
 pub use sinks::{RocheLobe, Sinks};
 pub use source::KeplerianSource;

@@ -8,7 +8,7 @@ use roche_potential::{Binary, PointMass, TidalField, TidalTable};
 use roche_scene::{Gravity, Scene, Smoothing, Timestepping, Viscosity};
 
 use crate::budget::{BudgetSums, MassBudget};
-use crate::density::surface_density;
+use crate::density::{PAR_MIN_LEN, surface_density};
 use crate::error::{NumericalFailure, SetupError};
 use crate::external::{
     BinaryFrame, ExternalField, FilteredTide, NoField, Tide, WholeTide, corotating_drift,
@@ -21,7 +21,7 @@ use crate::setup::initial_particles;
 use crate::sinks::{Fate, RocheLobe, Sinks};
 use crate::source::KeplerianSource;
 use crate::stream::L1Stream;
-use crate::viscosity::{ArtificialViscosity, LinearNoSwitch, Monaghan, NoViscosity};
+use crate::viscosity::{ArtificialViscosity, LinearNoSwitch, Monaghan, NoViscosity, RadialLinear};
 
 /// Node spacing of the tabulated filtered tide (units of `a`): the Hermite force error is
 /// `~δ³ Φ⁗ ≲ 1e-8` inside the primary's lobe ([`TidalTable`]).
@@ -183,9 +183,15 @@ pub enum ViscosityForm {
     Linear(LinearNoSwitch),
     /// Monaghan's form with the compressive switch and the β term.
     Monaghan(Monaghan),
+    /// The linear term carrying a prescribed `ν(r) = ν₁ r^n` through `ζ_a = 8 ν(r_a)/(c h_a)`.
+    Radial(RadialLinear),
     /// Inviscid.
     None,
 }
+
+/// The softening `η` of μ_ab for a viscosity given as ν(r) (`constant`, `power-law`, `alpha`):
+/// the seed's 0.1 (Murray 1996, eq. 3).
+pub const RADIAL_LINEAR_ETA: f64 = 0.1;
 
 /// How smoothing lengths evolve.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -254,11 +260,17 @@ impl Physics {
             }
             Viscosity::None {} => ViscosityForm::None,
             Viscosity::Constant { .. } | Viscosity::PowerLaw { .. } | Viscosity::Alpha { .. } => {
-                return Err(SetupError {
-                    message: "the SPH solver's viscosity is its artificial viscosity: \
-                              viscosity.kind = \"sph-linear\", \"monaghan\" or \"none\""
-                        .into(),
-                });
+                let c2 = sound_speed * sound_speed;
+                let nu1 = scene
+                    .kinematic_viscosity(1.0, c2)
+                    .ok_or_else(|| SetupError {
+                        message: "viscosity.kind = \"alpha\" needs a central mass".into(),
+                    })?;
+                ViscosityForm::Radial(RadialLinear {
+                    nu1,
+                    index: scene.viscosity_index(),
+                    eta: RADIAL_LINEAR_ETA,
+                })
             }
         };
         let smoothing = match sph.smoothing {
@@ -312,6 +324,9 @@ pub struct Simulation {
     ax: Vec<f64>,
     ay: Vec<f64>,
     heating: Vec<f64>,
+    /// Each particle's `ζ_a` at the last force pass, for a viscosity given as ν(r) (empty
+    /// otherwise).
+    zeta: Vec<f64>,
     vx_pred: Vec<f64>,
     vy_pred: Vec<f64>,
     cells: CellList,
@@ -396,6 +411,7 @@ impl Simulation {
             ax: vec![0.0; n],
             ay: vec![0.0; n],
             heating: vec![0.0; n],
+            zeta: Vec::new(),
             cells: CellList::default(),
             scratch: Vec::with_capacity(n),
             scratch_id: Vec::with_capacity(n),
@@ -982,6 +998,7 @@ impl Simulation {
         let summary = match self.physics.viscosity {
             ViscosityForm::Linear(v) => self.forces_with(v, g),
             ViscosityForm::Monaghan(v) => self.forces_with(v, g),
+            ViscosityForm::Radial(v) => self.forces_with(v, g),
             ViscosityForm::None => self.forces_with(NoViscosity, g),
         };
         self.dt_next = summary.dt;
@@ -1032,6 +1049,15 @@ impl Simulation {
     ) -> crate::forces::ForceSummary {
         let mut scratch = std::mem::take(&mut self.levels.force_scratch);
         let p = &self.particles;
+        if V::PER_PARTICLE {
+            let c = self.physics.sound_speed;
+            self.zeta.resize(p.len(), 0.0);
+            self.zeta
+                .par_iter_mut()
+                .with_min_len(PAR_MIN_LEN)
+                .enumerate()
+                .for_each(|(i, z)| *z = viscosity.particle_zeta(p.x[i], p.y[i], p.h[i], c));
+        }
         let inp = ForceInputs {
             x: &p.x,
             y: &p.y,
@@ -1040,6 +1066,7 @@ impl Simulation {
             mass: &p.mass,
             h: &p.h,
             density: &p.density,
+            zeta: &self.zeta,
             active: self.levels.active_list(self.physics.timestepping),
             neighbour_step: self.levels.neighbour_step(self.physics.timestepping),
         };

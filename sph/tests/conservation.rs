@@ -6,7 +6,7 @@
 //! summed magnitudes, far below any physical effect yet far above the round-off floor.
 
 use roche_potential::PointMass;
-use roche_sph::viscosity::{LinearNoSwitch, Monaghan};
+use roche_sph::viscosity::{LinearNoSwitch, Monaghan, RadialLinear};
 use roche_sph::{ExternalGravity, Particles, Physics, Simulation, SmoothingLength, ViscosityForm};
 
 /// A deterministic pseudo-random generator (SplitMix64), so the test needs no dependency.
@@ -77,9 +77,17 @@ fn totals(p: &Particles) -> ([f64; 2], f64, f64) {
     ([px, py], l, scale)
 }
 
-const FORMS: [ViscosityForm; 2] = [
+/// The three forms with a pair force; the radial one (Whitehurst's ν ∝ r^{−3/2}) has a ζ that
+/// differs between the two particles of most pairs, so the pair mean is what keeps Π_ab
+/// symmetric.
+const FORMS: [ViscosityForm; 3] = [
     ViscosityForm::Linear(LinearNoSwitch {
         zeta: 1.0,
+        eta: 0.1,
+    }),
+    ViscosityForm::Radial(RadialLinear {
+        nu1: 1e-4,
+        index: -1.5,
         eta: 0.1,
     }),
     ViscosityForm::Monaghan(Monaghan {

@@ -1,6 +1,6 @@
 //! The seed's term: linear artificial viscosity with the compressive switch disabled.
 
-use super::ArtificialViscosity;
+use super::{ArtificialViscosity, linear_pi};
 
 /// `Π_ab = -ζ c̄ μ_ab / ρ̄` for every pair, approaching or receding (Murray 1996, §3).
 ///
@@ -17,14 +17,17 @@ pub struct LinearNoSwitch {
 
 impl ArtificialViscosity for LinearNoSwitch {
     #[inline(always)]
-    fn pi(&self, vdotr: f64, r2: f64, hbar: f64, cbar: f64, rhobar: f64) -> (f64, f64) {
-        let eh = self.eta * hbar;
-        let mu = hbar * vdotr / (r2 + eh * eh);
-        (-self.zeta * cbar * mu / rhobar, mu)
+    fn particle_zeta(&self, _x: f64, _y: f64, _h: f64, _c: f64) -> f64 {
+        self.zeta
     }
 
     #[inline(always)]
-    fn signal_speed(&self, c: f64, _mu_max: f64) -> f64 {
-        1.2 * self.zeta * c
+    fn pi(&self, zeta: f64, vdotr: f64, r2: f64, hbar: f64, cbar: f64, rhobar: f64) -> (f64, f64) {
+        linear_pi(zeta, self.eta, vdotr, r2, hbar, cbar, rhobar)
+    }
+
+    #[inline(always)]
+    fn signal_speed(&self, zeta: f64, c: f64, _mu_max: f64) -> f64 {
+        1.2 * zeta * c
     }
 }

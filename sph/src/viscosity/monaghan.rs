@@ -17,17 +17,22 @@ pub struct Monaghan {
 
 impl ArtificialViscosity for Monaghan {
     #[inline(always)]
-    fn pi(&self, vdotr: f64, r2: f64, hbar: f64, cbar: f64, rhobar: f64) -> (f64, f64) {
+    fn particle_zeta(&self, _x: f64, _y: f64, _h: f64, _c: f64) -> f64 {
+        self.zeta
+    }
+
+    #[inline(always)]
+    fn pi(&self, zeta: f64, vdotr: f64, r2: f64, hbar: f64, cbar: f64, rhobar: f64) -> (f64, f64) {
         if vdotr >= 0.0 {
             return (0.0, 0.0);
         }
         let eh = self.eta * hbar;
         let mu = hbar * vdotr / (r2 + eh * eh);
-        ((self.beta * mu * mu - self.zeta * cbar * mu) / rhobar, mu)
+        ((self.beta * mu * mu - zeta * cbar * mu) / rhobar, mu)
     }
 
     #[inline(always)]
-    fn signal_speed(&self, c: f64, mu_max: f64) -> f64 {
-        1.2 * (self.zeta * c + self.beta * mu_max)
+    fn signal_speed(&self, zeta: f64, c: f64, mu_max: f64) -> f64 {
+        1.2 * (zeta * c + self.beta * mu_max)
     }
 }

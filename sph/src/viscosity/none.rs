@@ -10,12 +10,17 @@ impl ArtificialViscosity for NoViscosity {
     const IS_ZERO: bool = true;
 
     #[inline(always)]
-    fn pi(&self, _vdotr: f64, _r2: f64, _hbar: f64, _cbar: f64, _rhobar: f64) -> (f64, f64) {
+    fn particle_zeta(&self, _x: f64, _y: f64, _h: f64, _c: f64) -> f64 {
+        0.0
+    }
+
+    #[inline(always)]
+    fn pi(&self, _: f64, _: f64, _: f64, _: f64, _: f64, _: f64) -> (f64, f64) {
         (0.0, 0.0)
     }
 
     #[inline(always)]
-    fn signal_speed(&self, _c: f64, _mu_max: f64) -> f64 {
+    fn signal_speed(&self, _zeta: f64, _c: f64, _mu_max: f64) -> f64 {
         0.0
     }
 }

@@ -34,6 +34,8 @@
 //!   series (realfft) and its strongest line in a band, refined between bins.
 //! - [`superhump`]: the superhump period excess ε from a light curve's spectrum and from the
 //!   apsidal precession rate, each with its error, for the cross-check of the two.
+//! - [`forced_eccentricity`]: the tide's forced eccentricity, fixed in the binary frame, and
+//!   the free (precessing) mode told apart.
 //! - [`superhump_history`]: a run's e(t), ϖ(t) and light curve, and what they give: the
 //!   growth, the precession and the period excess two ways.
 //! - [`azimuthal_modes`]: azimuthal Fourier amplitudes and phases of Σ(r, φ) (realfft),
@@ -73,6 +75,7 @@ pub mod conserved;
 pub mod disk_alpha;
 pub mod eccentricity_growth;
 pub mod eccentricity_vector;
+pub mod forced_eccentricity;
 pub mod gauss_hermite;
 pub mod guiding_centre;
 pub mod least_squares;
@@ -115,6 +118,7 @@ pub use eccentricity_vector::{
     ApsidalPrecession, apsidal_precession, inertial_disc_eccentricity,
     inertial_disc_eccentricity_within,
 };
+pub use forced_eccentricity::{EccentricitySplit, split_forced_eccentricity};
 pub use gauss_hermite::GaussHermite;
 pub use guiding_centre::{guiding_centre_radii, guiding_centre_radius};
 pub use line_fit::{
@@ -130,8 +134,8 @@ pub use polar_disk_view::PolarDiskView;
 pub use profile::{RadialBins, annulus_surface_density, l1_error};
 pub use quadrature::GaussLegendre;
 pub use ring::{
-    GaussianRing, InnerBoundary, convolve_initial_profile, ring_green_constant_nu,
-    ring_green_power_law, ring_radial_velocity_constant_nu,
+    GaussianRing, InnerBoundary, convolve_initial_profile, convolve_initial_profile_power_law,
+    ring_green_constant_nu, ring_green_power_law, ring_radial_velocity_constant_nu,
 };
 pub use smoothed_profile::{smooth_profile, smoothed_radial_density, smoothed_surface_density};
 pub use steadiness::Steadiness;

@@ -290,6 +290,56 @@ pub fn convolve_initial_profile(
     half * sum
 }
 
+/// Surface density at radius `r` and time `t` grown from an initial profile `sigma0(R')` that
+/// vanishes outside `support`, under the power-law viscosity `ν(R) = nu0 · R^n` (`n < 2`),
+/// by linearity (the kernel is `2π R'` times [`ring_green_power_law`] of unit mass at R'):
+///
+/// ```text
+/// Σ(R, t) = ∫ 2π R' G_n(R; R', t) Σ0(R') dR'.
+/// ```
+///
+/// The kernel is a Gaussian in `z' = R'^γ` (γ = 1 − n/2) of e-folding width `√(4 D t)`,
+/// `D = 3 ν0 γ²`, times slowly varying factors; the integral runs with `rule` over the part of
+/// `support` (clipped at 0) whose `z'` lies within `±8 √(4 D t)` of `R^γ`, outside which the
+/// kernel is below `e^{−64}` of its peak. For n = 0 this is [`convolve_initial_profile`] (the
+/// two agree to round-off, but this one places its nodes by `R'`, not by `R' − R`, and so
+/// loses relative accuracy once the kernel is narrower than about `1e-8 R`). At t = 0 (or
+/// `nu0 = 0`) the result is the initial profile. Units: those of `sigma0`; `nu0` in
+/// length^{2−n}/time. Requires `r > 0`.
+#[allow(clippy::too_many_arguments)]
+pub fn convolve_initial_profile_power_law(
+    sigma0: impl Fn(f64) -> f64,
+    support: Range<f64>,
+    rule: &GaussLegendre,
+    r: f64,
+    nu0: f64,
+    n: f64,
+    t: f64,
+    boundary: InnerBoundary,
+) -> f64 {
+    let gamma = 1.0 - 0.5 * n;
+    let d_t = 3.0 * nu0 * gamma * gamma * t;
+    if d_t == 0.0 {
+        return if support.contains(&r) { sigma0(r) } else { 0.0 };
+    }
+    let z = r.powf(gamma);
+    let reach = TRUNCATION_WIDTHS * (4.0 * d_t).sqrt();
+    let lo = support
+        .start
+        .max(0.0)
+        .max((z - reach).max(0.0).powf(1.0 / gamma));
+    let hi = support.end.min((z + reach).powf(1.0 / gamma));
+    if hi <= lo {
+        return 0.0;
+    }
+    2.0 * PI
+        * rule.integrate(lo, hi, |r_source| {
+            r_source
+                * ring_green_power_law(r, r_source, 1.0, nu0, n, t, boundary)
+                * sigma0(r_source)
+        })
+}
+
 /// A Gaussian ring, the initial condition of the seed paper's ring test
 /// (Murray, §3 eq. 8; its Fig. 1 uses r0 = 0.85, l = 0.025, Σ0 = 1):
 ///
@@ -682,6 +732,96 @@ mod tests {
                         "n = {n}, {boundary:?}, r = {r}: {lhs} vs {rhs}"
                     );
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn power_law_convolution_at_n_zero_is_the_constant_one() {
+        // The same Gaussian ring through both routes: they differ only in node placement.
+        let ring = references_gaussian();
+        let rule = GaussLegendre::new(GAUSSIAN_RING_NODES);
+        for boundary in [InnerBoundary::ZeroTorque, InnerBoundary::ZeroFlux] {
+            for tau in [0.005, 0.05, 0.3] {
+                let t = tau / 12.0;
+                for r in [0.6, 0.9, 1.0, 1.1, 1.4] {
+                    let constant = ring.surface_density(r, 1.0, t, boundary);
+                    let power = convolve_initial_profile_power_law(
+                        |x| ring.initial(x),
+                        ring.support(),
+                        &rule,
+                        r,
+                        1.0,
+                        0.0,
+                        t,
+                        boundary,
+                    );
+                    assert!(
+                        (power - constant).abs() < 1e-12 * ring.sigma0,
+                        "tau = {tau}, r = {r}: {power} vs {constant}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn power_law_convolution_solves_the_diffusion_equation_and_keeps_its_invariants() {
+        // A Gaussian ring (r0 = 0.85, l = 0.1: the SPH thin-disk ring) under ν = ν0 R^n for
+        // Whitehurst's n = -3/2 and the α-disk's n = 1/2: the convolution must satisfy
+        // ∂Σ/∂t = (3/R) ∂_R [R^{1/2} ∂_R (ν Σ R^{1/2})] (central differences; their truncation
+        // error, ~1e-5 relative at these steps, sets the 1e-4 tolerance), tend to the initial
+        // profile as t → 0, and conserve the mass (zero flux) and J = ∫ 2π R Σ R^{1/2} dR
+        // (zero torque) to the quadrature's accuracy while nothing reaches R = 0.
+        let ring = GaussianRing {
+            sigma0: 1.0,
+            r0: 0.85,
+            width: 0.1,
+        };
+        let rule = GaussLegendre::new(GAUSSIAN_RING_NODES);
+        for n in [-1.5, 0.5] {
+            let nu0 = 5e-5 * 0.85_f64.powf(-n);
+            for boundary in [InnerBoundary::ZeroTorque, InnerBoundary::ZeroFlux] {
+                let sigma = |r: f64, t: f64| {
+                    convolve_initial_profile_power_law(
+                        |x| ring.initial(x),
+                        ring.support(),
+                        &rule,
+                        r,
+                        nu0,
+                        n,
+                        t,
+                        boundary,
+                    )
+                };
+                let t = 60.0;
+                let g = |r: f64| nu0 * r.powf(n) * sigma(r, t) * r.sqrt();
+                let h = 2.5e-4;
+                let inner = |r: f64| r.sqrt() * (g(r + h) - g(r - h)) / (2.0 * h);
+                for r in [0.7, 0.8, 0.85, 0.9, 1.0] {
+                    let rhs = 3.0 / r * (inner(r + h) - inner(r - h)) / (2.0 * h);
+                    let ht = 1e-3 * t;
+                    let lhs = (sigma(r, t + ht) - sigma(r, t - ht)) / (2.0 * ht);
+                    assert!(
+                        (lhs - rhs).abs() < 1e-4 * lhs.abs().max(rhs.abs()),
+                        "n = {n}, {boundary:?}, r = {r}: {lhs} vs {rhs}"
+                    );
+                }
+                let early = sigma(0.88, 1e-9);
+                assert!((early - ring.initial(0.88)).abs() < 1e-8, "{early}");
+                let moment = |p: f64| radial_moment(|r| sigma(r, t), 3.0, p);
+                let conserved = match boundary {
+                    InnerBoundary::ZeroFlux => (moment(0.0), ring.mass()),
+                    InnerBoundary::ZeroTorque => {
+                        (moment(0.5), radial_moment(|r| ring.initial(r), 3.0, 0.5))
+                    }
+                };
+                assert!(
+                    relative_error(conserved.0, conserved.1) < 1e-9,
+                    "n = {n}, {boundary:?}: {} vs {}",
+                    conserved.0,
+                    conserved.1
+                );
             }
         }
     }

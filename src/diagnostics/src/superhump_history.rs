@@ -9,21 +9,28 @@
 //! [`crate::inertial_disc_eccentricity`]) and the luminosity proxy `L` (the SPH viscous
 //! dissipation rate, a grid's heating rate).
 //!
-//! - **Growth** ([`eccentricity_growth`]) over the phase found from `e(t)`.
+//! - **The free eccentricity**: the tide forces an eccentricity vector fixed in the binary
+//!   frame, which beats with the free mode at the synodic period
+//!   ([`split_forced_eccentricity`]); growth, saturation and precession are measured on the
+//!   free vector `e_free(t)` that is left when it is subtracted (the samples half an orbit from
+//!   either end of the record have none and are left out), and the forced part is reported
+//!   beside it.
+//! - **Growth** ([`eccentricity_growth`]) over the phase found from `e_free(t)`.
 //! - **The saturated phase** is what follows the growth window (the second half of the run
 //!   when no growth is found). Over it:
 //!   - the precession rate, the least-squares slope of the unwrapped longitude of periastron
-//!     ([`apsidal_precession`]), and the period excess it implies
+//!     of the free vector ([`apsidal_precession`]), and the period excess it implies
 //!     ([`precession_period_excess`]);
 //!   - the light curve, put on an even time grid by linear interpolation between the samples
 //!     (a run samples at the end of the step that passes each sampling time, so its spacing
 //!     is uneven by up to a step), its amplitude spectrum ([`AmplitudeSpectrum`], padded 8
 //!     times) and the superhump line ([`light_curve_superhump`]).
-//! - The disk is **eccentric** over that phase when its mean `e` exceeds 3 noise floors.
+//! - The disk is **eccentric** over that phase when its mean `e_free` exceeds 3 noise floors.
 
 use crate::azimuthal_modes::unwrap_phase;
 use crate::eccentricity_growth::{EccentricityGrowth, eccentricity_growth};
 use crate::eccentricity_vector::{ApsidalPrecession, apsidal_precession};
+use crate::forced_eccentricity::split_forced_eccentricity;
 use crate::periodogram::AmplitudeSpectrum;
 use crate::superhump::{
     LightCurveSuperhump, PeriodExcess, light_curve_superhump, precession_period_excess,
@@ -49,6 +56,15 @@ pub struct SuperhumpFigures {
     pub eccentricity: Vec<f64>,
     /// `ϖ(t)`, the longitude of periastron in inertial axes, unwrapped (radians).
     pub longitude: Vec<f64>,
+    /// `e_free(t)`, the free mode's eccentricity with the tide's forced part removed (NaN for
+    /// the samples within half an orbit of either end of the record).
+    pub free_eccentricity: Vec<f64>,
+    /// Its longitude of periastron in inertial axes, unwrapped (radians; NaN where it has
+    /// none).
+    pub free_longitude: Vec<f64>,
+    /// The mean length of the forced vector (fixed in the binary frame) over the saturated
+    /// phase.
+    pub forced_eccentricity: f64,
     /// `L(t)` as sampled.
     pub luminosity: Vec<f64>,
     /// The noise floor of `e` the measurement was given.
@@ -57,7 +73,7 @@ pub struct SuperhumpFigures {
     pub growth: Option<EccentricityGrowth>,
     /// The saturated phase `[t0, t1]`.
     pub saturated: [f64; 2],
-    /// The mean `e` over it.
+    /// The mean `e_free` over it.
     pub saturated_eccentricity: f64,
     /// Whether that mean exceeds 3 noise floors.
     pub eccentric: bool,
@@ -111,29 +127,69 @@ impl SuperhumpHistory {
     }
 
     /// The figures of the run in a binary of angular frequency `orbital_angular_frequency`,
-    /// with `floor` the noise floor of `e`; `None` below 8 samples.
+    /// with `floor` the noise floor of `e`; `None` below 8 samples at least half an orbit from
+    /// both ends of the record.
     pub fn finish(&self, orbital_angular_frequency: f64, floor: f64) -> Option<SuperhumpFigures> {
+        let orbit = std::f64::consts::TAU / orbital_angular_frequency;
+        let first = self.measure(orbital_angular_frequency, floor, orbit)?;
+        // Again over the free mode's synodic period, which the first pass's precession gives.
+        match first.precession {
+            Some(p) if p.rate > 0.0 && p.rate < 0.5 * orbital_angular_frequency => {
+                let synodic = std::f64::consts::TAU / (orbital_angular_frequency - p.rate);
+                self.measure(orbital_angular_frequency, floor, synodic)
+            }
+            _ => Some(first),
+        }
+    }
+
+    /// [`SuperhumpHistory::finish`] with the forced part averaged over `window`.
+    fn measure(
+        &self,
+        orbital_angular_frequency: f64,
+        floor: f64,
+        window: f64,
+    ) -> Option<SuperhumpFigures> {
         let n = self.times.len();
-        if n < 8 {
+        let split = split_forced_eccentricity(
+            &self.times,
+            &self.vectors,
+            orbital_angular_frequency,
+            window,
+        );
+        let valid = split.valid.clone();
+        if valid.len() < 8 {
             return None;
         }
         let eccentricity: Vec<f64> = self.vectors.iter().map(|v| v[0].hypot(v[1])).collect();
         let raw: Vec<f64> = self.vectors.iter().map(|v| v[1].atan2(v[0])).collect();
         let longitude = unwrap_phase(&raw, 1);
-        let growth = eccentricity_growth(&self.times, &eccentricity, floor);
-        let t_end = self.times[n - 1];
-        let t0 = growth.map_or(0.5 * (self.times[0] + t_end), |g| g.window[1]);
-        let from = self.times.partition_point(|&t| t < t0);
-        let phase = from..n;
-        let saturated_eccentricity =
-            eccentricity[phase.clone()].iter().sum::<f64>() / phase.len() as f64;
+        let times = &self.times[valid.clone()];
+        let free: Vec<f64> = split.free.iter().map(|v| v[0].hypot(v[1])).collect();
+        let free_raw: Vec<f64> = split.free.iter().map(|v| v[1].atan2(v[0])).collect();
+        let padded = |inside: &[f64]| -> Vec<f64> {
+            let mut out = vec![f64::NAN; n];
+            out[valid.clone()].copy_from_slice(inside);
+            out
+        };
+        let growth = eccentricity_growth(times, &free, floor);
+        let (t_first, t_end) = (times[0], times[times.len() - 1]);
+        let t0 = growth.map_or(0.5 * (t_first + t_end), |g| g.window[1]);
+        let from = times.partition_point(|&t| t < t0);
+        let phase = from..times.len();
+        let saturated_eccentricity = free[phase.clone()].iter().sum::<f64>() / phase.len() as f64;
+        let forced_eccentricity = split.forced[phase.clone()]
+            .iter()
+            .map(|v| v[0].hypot(v[1]))
+            .sum::<f64>()
+            / phase.len() as f64;
         let precession = (phase.len() >= 3)
-            .then(|| apsidal_precession(&self.times[phase.clone()], &raw[phase.clone()]));
+            .then(|| apsidal_precession(&times[phase.clone()], &free_raw[phase.clone()]));
         let excess_from_precession = precession
             .filter(|p| p.rate < orbital_angular_frequency)
             .map(|p| precession_period_excess(p.rate, p.rate_error, orbital_angular_frequency));
         let (spectrum, light_curve) = if phase.len() >= 8 {
-            let (dt, even) = even_series(&self.times[phase.clone()], &self.luminosity[phase]);
+            let lit = valid.start + phase.start..valid.end;
+            let (dt, even) = even_series(&self.times[lit.clone()], &self.luminosity[lit]);
             let s = AmplitudeSpectrum::of_even_series(dt, &even, PADDING);
             let f_orb = orbital_angular_frequency / std::f64::consts::TAU;
             let line = light_curve_superhump(&s, f_orb);
@@ -145,10 +201,13 @@ impl SuperhumpHistory {
             times: self.times.clone(),
             eccentricity,
             longitude,
+            free_eccentricity: padded(&free),
+            free_longitude: padded(&unwrap_phase(&free_raw, 1)),
+            forced_eccentricity,
             luminosity: self.luminosity.clone(),
             floor,
             growth,
-            saturated: [self.times[from], t_end],
+            saturated: [times[from], t_end],
             saturated_eccentricity,
             eccentric: saturated_eccentricity > 3.0 * floor,
             precession,
@@ -183,10 +242,11 @@ mod tests {
     use super::*;
     use std::f64::consts::TAU;
 
-    /// A planted run in a binary with Ω_orb = 1: `e` grows as `1e-3 exp(t/30)` to 0.1 and
-    /// stays; the apse turns prograde at `omega` once the disk is eccentric (its longitude
-    /// is noise before); `L = 1 + 0.02 (e / 0.1) cos((1 − ω) t)`. Sampled at 20 per orbit with
-    /// a jitter of up to 0.1 of the spacing, as a run's sampling at step ends gives.
+    /// A planted run in a binary with Ω_orb = 1: the free mode's `e` grows as `1e-3 exp(t/30)`
+    /// to 0.1 and stays, its apse turning prograde at `omega`; the tide forces a further
+    /// vector of length 0.01 fixed in the binary frame (turning at Ω_orb in inertial axes);
+    /// `L = 1 + 0.02 (e / 0.1) cos((1 − ω) t)`. Sampled at 20 per orbit with a jitter of up to
+    /// 0.1 of the spacing, as a run's sampling at step ends gives.
     fn planted(omega: f64, orbits: f64) -> SuperhumpHistory {
         let mut h = SuperhumpHistory::new();
         let spacing = TAU / 20.0;
@@ -196,7 +256,12 @@ mod tests {
             let e = (1e-3 * (t / 30.0).exp()).min(0.1);
             let varpi = 0.3 + omega * t;
             let l = 1.0 + 0.02 * (e / 0.1) * ((1.0 - omega) * t).cos();
-            h.push(t, [e * varpi.cos(), e * varpi.sin()], l);
+            let (s, c) = t.sin_cos();
+            h.push(
+                t,
+                [e * varpi.cos() + 0.01 * c, e * varpi.sin() + 0.01 * s],
+                l,
+            );
         }
         h
     }
@@ -204,16 +269,32 @@ mod tests {
     #[test]
     fn a_planted_superhumping_run_is_measured() {
         // 150 orbits, ω = 0.058 (ε = 0.0616): the growth rate 1/30 within 5 %; the
-        // saturated phase from the end of the growth window; the precession to 1e-6; the
-        // light curve's ε within its resolution of the precession's and detected.
+        // saturated phase from the end of the growth window; the forced 0.01 within 0.1 %; the
+        // precession within 3e-5 (measured 1.2e-5: the phase follows from e_sat/4, where the
+        // growth still runs, and the synodic mean's leak of a growing mode turns the free
+        // vector's phase by an amount that changes as the growth stops); the light curve's ε
+        // within its resolution of the precession's and detected.
         let omega = 0.058;
-        let f = planted(omega, 150.0).finish(1.0, 1e-3).expect("figures");
+        let history = planted(omega, 150.0);
+        let f = history.finish(1.0, 1e-3).expect("figures");
         let g = f.growth.expect("growth");
         assert!((g.rate * 30.0 - 1.0).abs() < 0.05, "{g:?}");
         assert!((f.saturated[0] - g.window[1]).abs() < 1.0);
         assert!(f.eccentric && (f.saturated_eccentricity - 0.1).abs() < 0.01);
+        assert!(
+            (f.forced_eccentricity / 0.01 - 1.0).abs() < 0.001,
+            "{}",
+            f.forced_eccentricity
+        );
         let p = f.precession.expect("precession");
-        assert!((p.rate - omega).abs() < 1e-6, "{p:?}");
+        assert!((p.rate - omega).abs() < 3e-5, "{p:?}");
+        // The control: the growth of |e| itself, forced part and all, is no exponential (or
+        // not this one).
+        let total = eccentricity_growth(&history.times, &f.eccentricity, 1e-3);
+        assert!(
+            total.is_none_or(|g| (g.rate * 30.0 - 1.0).abs() > 0.05),
+            "{total:?}"
+        );
         let from_p = f.excess_from_precession.expect("excess");
         let lc = f.light_curve.expect("a line");
         assert!(lc.detected, "{lc:?}");

@@ -52,3 +52,4 @@ pub use schema::{
     Diagnostics, Disk, Drift, Eos, EosKind, Gravity, Kernel, NetcdfFormat, Output, Run, Scene,
     Smoothing, SphConfig, Stream, Timestepping, Viscosity,
 };
+pub use validate::SPH_LINEAR_BULK;

@@ -180,6 +180,16 @@ impl Scene {
         })
     }
 
+    /// The power-law index n of the scene's `ν ∝ r^n`: `viscosity.index` for `power-law`, 3/2
+    /// for `alpha` (isothermal: `ν = α c² r^{3/2} / √(G M)`), 0 otherwise.
+    pub fn viscosity_index(&self) -> f64 {
+        match self.viscosity {
+            Viscosity::PowerLaw { index, .. } => index,
+            Viscosity::Alpha { .. } => 1.5,
+            _ => 0.0,
+        }
+    }
+
     /// The kinematic shear viscosity `ν` of the grid's explicit viscosity at radius `r` where
     /// the squared sound speed is `c2`: `viscosity.nu`, `ν₀ r^index`, or `α c2 / Ω_K` with
     /// `Ω_K = (G M/r³)^{1/2}` of the central mass (Shakura & Sunyaev 1973, A&A 24, 337);
@@ -188,7 +198,9 @@ impl Scene {
     pub fn kinematic_viscosity(&self, r: f64, c2: f64) -> Option<f64> {
         match self.viscosity {
             Viscosity::Constant { nu, .. } => Some(nu),
-            Viscosity::PowerLaw { nu0, index, .. } => Some(nu0 * r.powf(index)),
+            Viscosity::PowerLaw {
+                nu0, index, radius, ..
+            } => Some(nu0 * (r / radius).powf(index)),
             Viscosity::Alpha { alpha, .. } => {
                 let gm = self.central_gm()?;
                 Some(alpha * c2 * (r * r * r / gm).sqrt())

@@ -364,7 +364,9 @@ pub enum Viscosity {
         #[serde(default = "eta_default")]
         eta: f64,
     },
-    /// Constant kinematic viscosity `ν` (grid solver: explicit Navier–Stokes stress).
+    /// Constant kinematic viscosity `ν`. Grid solver: the explicit Navier–Stokes stress. SPH:
+    /// the seed's linear term with `ζ_a = 8 ν / (c h_a)` per particle (Murray 1996, eq. 7),
+    /// whose bulk part is fixed (`bulk` must be 5/3).
     Constant {
         /// `ν` (> 0), code units.
         nu: f64,
@@ -375,12 +377,17 @@ pub enum Viscosity {
         #[serde(default)]
         bulk: f64,
     },
-    /// `ν = ν₀ r^index` (grid solver).
+    /// `ν = ν₀ (r / radius)^index`, r the distance from the central mass (the primary of a
+    /// binary). Grid solver: the explicit stress. SPH: `ζ_a = 8 ν(r_a) / (c h_a)` per
+    /// particle and the pair mean of ζ (`bulk` must be 5/3).
     PowerLaw {
-        /// `ν₀`, the value at r = 1 (> 0).
+        /// `ν₀`, the value at `radius` (> 0).
         nu0: f64,
         /// Power-law index.
         index: f64,
+        /// The radius where `ν = ν₀` (> 0, default 1).
+        #[serde(default = "one")]
+        radius: f64,
         /// Bulk viscosity in units of the shear viscosity: the stress gains
         /// `bulk · Σ ν (∇·v) δ_ij` (default 0, a Navier–Stokes fluid with no bulk
         /// viscosity). `5/3` gives the operator `ν [∇²v + 2 ∇(∇·v)]` of the seed's SPH linear
@@ -388,8 +395,9 @@ pub enum Viscosity {
         #[serde(default)]
         bulk: f64,
     },
-    /// Shakura & Sunyaev (1973): `ν = α c² / Ω_K` (grid solver; `Ω_K` of the point mass, or
-    /// of the primary of a binary).
+    /// Shakura & Sunyaev (1973): `ν = α c² / Ω_K` (`Ω_K` of the point mass, or of the
+    /// primary of a binary). SPH (isothermal): `ζ_a = 8 ν(r_a) / (c h_a)` per particle, as
+    /// for `power-law` with index 3/2 (`bulk` must be 5/3).
     Alpha {
         /// `α` (> 0).
         alpha: f64,
@@ -524,6 +532,11 @@ pub struct Diagnostics {
     /// ring with `viscosity.kind = "none"`: the control that must fit ν ≈ 0.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reference_viscosity: Option<f64>,
+    /// The power-law index n of the `ν(R) = ν(r0) (R/r0)^n` a ring test is compared with
+    /// (in [-4, 1.9]); default the scene's own ([`Scene::viscosity_index`]). Set to measure a
+    /// ring against the wrong profile: the control that shows the fit tells profiles apart.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reference_index: Option<f64>,
     /// Rings of the log-polar mesh an SPH binary run's particles are binned onto, from the
     /// accretion radius to L1 (in [4, 1000]; default [`Diagnostics::SPH_BIN_RINGS`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -542,6 +555,7 @@ impl Default for Diagnostics {
             annulus: None,
             transient_window: None,
             reference_viscosity: None,
+            reference_index: None,
             n_r: None,
             n_phi: None,
         }

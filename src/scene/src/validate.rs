@@ -177,6 +177,16 @@ impl Scene {
         if let Some(nu) = d.reference_viscosity {
             c.positive("diagnostics.reference_viscosity", nu);
         }
+        if let Some(n) = d.reference_index {
+            c.within(
+                "diagnostics.reference_index",
+                n,
+                -4.0,
+                true,
+                1.9,
+                "in [-4, 1.9]",
+            );
+        }
         if let Some(n) = d.n_r {
             c.within_usize("diagnostics.n_r", n, 4, 1000);
         }
@@ -586,8 +596,14 @@ impl Scene {
                 c.positive("viscosity.nu", nu);
                 c.within("viscosity.bulk", bulk, 0.0, true, 10.0, "in [0, 10]");
             }
-            Viscosity::PowerLaw { nu0, index, bulk } => {
+            Viscosity::PowerLaw {
+                nu0,
+                index,
+                radius,
+                bulk,
+            } => {
                 c.positive("viscosity.nu0", nu0);
+                c.positive("viscosity.radius", radius);
                 c.within("viscosity.index", index, -4.0, true, 4.0, "in [-4, 4]");
                 c.within("viscosity.bulk", bulk, 0.0, true, 10.0, "in [0, 10]");
             }
@@ -677,15 +693,18 @@ impl Scene {
             &format!("{:?}", self.eos.kind),
             "\"isothermal\" for the SPH solver",
         );
-        c.require(
-            matches!(
-                self.viscosity,
-                Viscosity::SphLinear { .. } | Viscosity::Monaghan { .. } | Viscosity::None {}
-            ),
-            "viscosity.kind",
-            &viscosity_name(&self.viscosity),
-            "\"sph-linear\", \"monaghan\" or \"none\" for the SPH solver",
-        );
+        if let Viscosity::Constant { bulk, .. }
+        | Viscosity::PowerLaw { bulk, .. }
+        | Viscosity::Alpha { bulk, .. } = self.viscosity
+        {
+            c.require(
+                (bulk - SPH_LINEAR_BULK).abs() <= 1e-12,
+                "viscosity.bulk",
+                &bulk.to_string(),
+                "5/3 (1.6666666666666667) for the SPH solver: its linear pair term carries the \
+                 bulk viscosity of nu [lap v + 2 grad div v] (Murray 1996, eq. 6) and no other",
+            );
+        }
     }
 
     fn check_grid(&self, grid: &GridConfig, c: &mut Checker) {
@@ -951,6 +970,11 @@ fn profile_name(disk: &Disk) -> String {
     .to_string()
 }
 
+/// The bulk viscosity, in units of the shear viscosity, that the SPH linear term carries: its
+/// continuum limit is `ν [∇²v + 2 ∇(∇·v)]` (Murray 1996, MNRAS 279, 402, eq. 6), a stress with
+/// `bulk = 5/3` in the grid's parametrisation.
+pub const SPH_LINEAR_BULK: f64 = 5.0 / 3.0;
+
 fn viscosity_name(v: &Viscosity) -> String {
     match v {
         Viscosity::SphLinear { .. } => "\"sph-linear\"",
@@ -1083,6 +1107,39 @@ h = 0.01
 t_end = 16.0
 snapshots = 8
 "#;
+
+    /// The SPH solver takes ν as `constant`, `power-law` or `alpha` (through a per-particle ζ),
+    /// but only with the bulk part its linear term carries; the refusal names the key, the
+    /// value and the one value allowed. `power-law` is normalised at `radius`.
+    #[test]
+    fn sph_takes_a_viscosity_law_with_the_linear_terms_bulk_part() {
+        let with = |set: &[&str]| {
+            let set: Vec<String> = set.iter().map(|s| s.to_string()).collect();
+            Scene::parse(RING, "t.toml", &set)
+        };
+        let ok = with(&[
+            "viscosity={kind=\"power-law\", nu0=5e-5, index=-1.5, radius=0.85, bulk=1.6666666666666667}",
+        ])
+        .unwrap();
+        assert_eq!(ok.viscosity_index(), -1.5);
+        let nu = ok.kinematic_viscosity(0.85, 0.04).unwrap();
+        assert!((nu - 5e-5).abs() < 1e-19, "{nu}");
+        for set in [
+            "viscosity={kind=\"constant\", nu=5e-5}",
+            "viscosity={kind=\"alpha\", alpha=0.1, bulk=1.0}",
+        ] {
+            let e = with(&[set]).unwrap_err().to_string();
+            assert!(
+                e.contains("`viscosity.bulk`") && e.contains("5/3") && e.contains("t.toml"),
+                "{e}"
+            );
+        }
+        assert!(with(&["viscosity={kind=\"alpha\", alpha=0.1, bulk=1.6666666666666667}"]).is_ok());
+        let e = with(&["viscosity={kind=\"power-law\", nu0=1e-4, index=0.5, radius=0.0}"])
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("`viscosity.radius`"), "{e}");
+    }
 
     /// A snapshot named by a relative path in a scene file lies beside the scene file; an
     /// absolute path is kept.
