@@ -126,6 +126,13 @@ pub fn ring_green_constant_nu(
     mass / (2.0 * PI * r0) * spreading_kernel(r, r0, r0 - r, nu_t, boundary)
 }
 
+/// The variables of the power-law ring solution: `γ = 1 − n/2` and `D t = 3 ν0 γ² t`, the
+/// diffusivity in `z = R^γ` times the time (length^{2γ}).
+fn power_law_diffusion(nu0: f64, n: f64, t: f64) -> (f64, f64) {
+    let gamma = 1.0 - 0.5 * n;
+    (gamma, 3.0 * nu0 * gamma * gamma * t)
+}
+
 /// Surface density of a spreading ring for the power-law viscosity
 /// `ν(R) = nu0 · R^n` with `n < 2` (our derivation, which reduces to the constant-ν
 /// solution for n = 0; checked against an independent finite-volume solver to about
@@ -154,8 +161,7 @@ pub fn ring_green_power_law(
     t: f64,
     boundary: InnerBoundary,
 ) -> f64 {
-    let gamma = 1.0 - 0.5 * n;
-    let d_t = 3.0 * nu0 * gamma * gamma * t;
+    let (gamma, d_t) = power_law_diffusion(nu0, n, t);
     if d_t == 0.0 {
         return if r == r0 { f64::INFINITY } else { 0.0 };
     }
@@ -317,8 +323,7 @@ pub fn convolve_initial_profile_power_law(
     t: f64,
     boundary: InnerBoundary,
 ) -> f64 {
-    let gamma = 1.0 - 0.5 * n;
-    let d_t = 3.0 * nu0 * gamma * gamma * t;
+    let (gamma, d_t) = power_law_diffusion(nu0, n, t);
     if d_t == 0.0 {
         return if support.contains(&r) { sigma0(r) } else { 0.0 };
     }
