@@ -327,6 +327,32 @@ pub(crate) fn push_superhump(summary: &mut Summary, s: &SuperhumpFigures) {
         "rad",
         "longitude of periastron of the free vector in inertial axes, unwrapped",
     );
+    if !s.resonance.is_empty() {
+        summary.push(
+            "superhump_m3_at_r31",
+            s.resonance
+                .iter()
+                .map(|r| r.m3_amplitude)
+                .collect::<Vec<f64>>(),
+            "1",
+            "A_3 = |sum m exp(-3 i phi)| / sum m of the mass within 5% of r31 (binary frame) at each sample",
+        );
+        summary.push(
+            "superhump_m3_floor",
+            s.resonance.iter().map(|r| r.m3_floor).collect::<Vec<f64>>(),
+            "1",
+            "its shot-noise floor (sum m^2)^(1/2) / sum m over that annulus at each sample",
+        );
+        summary.push(
+            "superhump_mass_fraction_beyond_r31",
+            s.resonance
+                .iter()
+                .map(|r| r.mass_fraction_beyond)
+                .collect::<Vec<f64>>(),
+            "1",
+            "mass between r31 and 0.60 a/(1+q) over the mass inside 0.60 a/(1+q) at each sample",
+        );
+    }
     summary.push(
         "forced_eccentricity",
         s.forced_eccentricity,

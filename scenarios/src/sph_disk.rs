@@ -29,7 +29,8 @@
 //! series (20 or more per orbit) at which the disk holds a particle: the mass-weighted eccentricity vector of the particles
 //! inside Paczyński's truncation radius `0.60 a/(1+q)` (the disk, without the stream's far
 //! end), turned to inertial axes by `Ω_orb t`, and the viscous dissipation rate as the
-//! light curve. Its noise floor is that of the eccentricity vector of `N` particles whose
+//! light curve, and the disk at the resonance (the m = 3 amplitude of the mass within 5 % of
+//! `r₃₁`, and the mass between `r₃₁` and the truncation radius). Its noise floor is that of the eccentricity vector of `N` particles whose
 //! velocities scatter by the sound speed, `s_r = s_φ = c/v_K` at `r₃₁`
 //! ([`eccentricity_vector_noise`]): an upper bound, since SPH particles' velocities are
 //! smoother than thermal.
@@ -38,7 +39,7 @@ use ndarray::ArrayView2;
 use roche_diagnostics::{
     BinaryDiskAccumulator, BinaryDiskFigures, BinaryDiskSettings, ParticleBinning, PolarDiskView,
     PolarMesh, SuperhumpFigures, SuperhumpHistory, eccentricity_vector_noise,
-    inertial_disc_eccentricity_within, mode_noise, rows_within,
+    inertial_disc_eccentricity_within, mode_noise, particle_resonance_sample, rows_within,
 };
 use roche_io::Summary;
 use roche_potential::Binary;
@@ -58,9 +59,10 @@ pub(crate) struct SphDiskMeasurement {
     buffers: ViewBuffers,
     accumulator: Box<BinaryDiskAccumulator>,
     superhump: SuperhumpHistory,
-    /// `G M₁`, the radius of the disk's eccentricity vector and `c/v_K` at `r₃₁`.
+    /// `G M₁`, the radius of the disk's eccentricity vector, `r₃₁` and `c/v_K` at `r₃₁`.
     gm: f64,
     disk_radius: f64,
+    r31: f64,
     thermal_speed_ratio: f64,
 }
 
@@ -112,6 +114,7 @@ impl SphDiskMeasurement {
             superhump: SuperhumpHistory::new(),
             gm,
             disk_radius,
+            r31,
             thermal_speed_ratio,
         })
     }
@@ -139,6 +142,13 @@ impl SphDiskMeasurement {
         if e.mass > 0.0 {
             self.superhump
                 .push(sim.time(), e.vector, sim.dissipation_rate());
+            self.superhump.push_resonance(particle_resonance_sample(
+                &p.x,
+                &p.y,
+                &p.mass,
+                self.r31,
+                self.disk_radius,
+            ));
         }
         if self.accumulator.wants(sim.time()) {
             self.buffers.bin(sim);

@@ -1,7 +1,9 @@
 //! `superhump.png` of a binary run: the disk's eccentricity `e(t)` and its free part `e_free(t)`
 //! with the tide's forced vector removed (log scale, with the noise floor, the growth phase
 //! and its fitted exponential), the longitude of periastron `ϖ(t)` of both (with the
-//! precession fitted to the free vector's over the saturated phase), and the light curve's amplitude
+//! precession fitted to the free vector's over the saturated phase), the disk at the resonance
+//! (the m = 3 amplitude at `r₃₁` with its noise floor, and the mass fraction beyond `r₃₁`) where
+//! the solver gives it, and the light curve's amplitude
 //! spectrum over the saturated phase against `f / f_orb`, with the orbital frequency, the
 //! superhump frequency the precession implies and the line found marked.
 
@@ -52,11 +54,13 @@ pub(crate) fn superhump(path: &Path, title: &str, s: &SuperhumpFigures) -> Resul
         .fold(e_hi, f64::min)
         .max(e_hi * 1e-4)
         .min(0.5 * s.floor);
-    png(path, (1100, 1200), |root| {
+    let resonance = !s.resonance.is_empty();
+    let rows = if resonance { 4 } else { 3 };
+    png(path, (1100, 400 * rows as u32), |root| {
         let root = root
             .titled(title, ("sans-serif", 22))
             .map_err(|e| e.to_string())?;
-        let panels = root.split_evenly((3, 1));
+        let panels = root.split_evenly((rows, 1));
         let blue = colour(0, 3);
         let green = colour(1, 3);
         let red = colour(2, 3);
@@ -190,6 +194,56 @@ pub(crate) fn superhump(path: &Path, title: &str, s: &SuperhumpFigures) -> Resul
         }
         draw_legend(&mut middle, SeriesLabelPosition::UpperLeft)?;
 
+        if resonance {
+            let series = |f: fn(&roche_diagnostics::ResonanceSample) -> f64| -> Vec<(f64, f64)> {
+                s.times
+                    .iter()
+                    .copied()
+                    .zip(s.resonance.iter().map(f))
+                    .filter(|p| p.1.is_finite())
+                    .collect()
+            };
+            let a3 = series(|r| r.m3_amplitude);
+            let floor = series(|r| r.m3_floor);
+            let beyond = series(|r| r.mass_fraction_beyond);
+            let hi = a3.iter().chain(&beyond).fold(1e-6f64, |m, p| m.max(p.1)) * 1.1;
+            let mut panel = ChartBuilder::on(&panels[2])
+                .caption(
+                    "the disk at the 3:1 resonance (binary frame)",
+                    ("sans-serif", 18),
+                )
+                .margin(12)
+                .x_label_area_size(40)
+                .y_label_area_size(80)
+                .build_cartesian_2d(t_lo..t_hi, 0.0..hi)
+                .map_err(|e| e.to_string())?;
+            panel
+                .configure_mesh()
+                .x_desc("t (one orbit = 2 pi)")
+                .label_style(("sans-serif", 14))
+                .draw()
+                .map_err(|e| e.to_string())?;
+            panel
+                .draw_series(LineSeries::new(a3, blue.stroke_width(2)))
+                .map_err(|e| e.to_string())?
+                .label("A_3 of the mass within 5 % of r31")
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], blue));
+            panel
+                .draw_series(LineSeries::new(
+                    floor.into_iter().map(|(t, f)| (t, f.min(hi))),
+                    BLACK.stroke_width(1),
+                ))
+                .map_err(|e| e.to_string())?
+                .label("its noise floor")
+                .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], BLACK));
+            panel
+                .draw_series(LineSeries::new(beyond, red.stroke_width(2)))
+                .map_err(|e| e.to_string())?
+                .label("mass fraction beyond r31")
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], red));
+            draw_legend(&mut panel, SeriesLabelPosition::UpperLeft)?;
+        }
+
         let (f, a) = (&s.spectrum.0, &s.spectrum.1);
         let f_orb = 1.0 / TAU;
         let shown: Vec<(f64, f64)> = f
@@ -199,7 +253,7 @@ pub(crate) fn superhump(path: &Path, title: &str, s: &SuperhumpFigures) -> Resul
             .filter(|&(x, _)| (0.5..=2.5).contains(&x))
             .collect();
         let a_hi = shown.iter().fold(1e-300f64, |m, p| m.max(p.1)) * 1.1;
-        let mut bottom = ChartBuilder::on(&panels[2])
+        let mut bottom = ChartBuilder::on(&panels[rows - 1])
             .caption(
                 "light curve (dissipation rate) spectrum, saturated phase",
                 ("sans-serif", 18),

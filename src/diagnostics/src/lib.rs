@@ -36,6 +36,8 @@
 //!   apsidal precession rate, each with its error, for the cross-check of the two.
 //! - [`forced_eccentricity`]: the tide's forced eccentricity, fixed in the binary frame, and
 //!   the free (precessing) mode told apart.
+//! - [`resonance_31`]: the m = 3 amplitude of the mass at r₃₁ and the mass beyond it, from
+//!   particles.
 //! - [`superhump_history`]: a run's e(t), ϖ(t) and light curve, and what they give: the
 //!   growth, the precession and the period excess two ways.
 //! - [`azimuthal_modes`]: azimuthal Fourier amplitudes and phases of Σ(r, φ) (realfft),
@@ -86,6 +88,7 @@ pub mod periodogram;
 pub mod polar_disk_view;
 pub mod profile;
 pub mod quadrature;
+pub mod resonance_31;
 pub mod ring;
 pub mod smoothed_profile;
 pub mod steadiness;
@@ -133,6 +136,7 @@ pub use periodogram::{AmplitudeSpectrum, SpectralPeak};
 pub use polar_disk_view::PolarDiskView;
 pub use profile::{RadialBins, annulus_surface_density, l1_error};
 pub use quadrature::GaussLegendre;
+pub use resonance_31::{ResonanceSample, particle_resonance_sample};
 pub use ring::{
     GaussianRing, InnerBoundary, convolve_initial_profile, convolve_initial_profile_power_law,
     ring_green_constant_nu, ring_green_power_law, ring_radial_velocity_constant_nu,

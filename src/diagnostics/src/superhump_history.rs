@@ -32,6 +32,7 @@ use crate::eccentricity_growth::{EccentricityGrowth, eccentricity_growth};
 use crate::eccentricity_vector::{ApsidalPrecession, apsidal_precession};
 use crate::forced_eccentricity::split_forced_eccentricity;
 use crate::periodogram::AmplitudeSpectrum;
+use crate::resonance_31::ResonanceSample;
 use crate::superhump::{
     LightCurveSuperhump, PeriodExcess, light_curve_superhump, precession_period_excess,
 };
@@ -45,6 +46,7 @@ pub struct SuperhumpHistory {
     times: Vec<f64>,
     vectors: Vec<[f64; 2]>,
     luminosity: Vec<f64>,
+    resonance: Vec<ResonanceSample>,
 }
 
 /// What the samples of a run add up to.
@@ -67,6 +69,9 @@ pub struct SuperhumpFigures {
     pub forced_eccentricity: f64,
     /// `L(t)` as sampled.
     pub luminosity: Vec<f64>,
+    /// The disk at r₃₁ at each sample (`A₃`, the mass beyond), where the solver gives it
+    /// ([`SuperhumpHistory::push_resonance`]); empty otherwise.
+    pub resonance: Vec<ResonanceSample>,
     /// The noise floor of `e` the measurement was given.
     pub floor: f64,
     /// The growth of `e`, where the run shows one.
@@ -114,6 +119,20 @@ impl SuperhumpHistory {
         self.times.push(time);
         self.vectors.push(eccentricity_vector);
         self.luminosity.push(luminosity);
+    }
+
+    /// Adds the disk's state at r₃₁ to the last sample ([`crate::resonance_31`]). A solver
+    /// that gives it gives it at every sample.
+    ///
+    /// # Panics
+    /// If the last sample already has one, or there is none.
+    pub fn push_resonance(&mut self, sample: ResonanceSample) {
+        assert_eq!(
+            self.resonance.len() + 1,
+            self.times.len(),
+            "one resonance sample per superhump sample, after it"
+        );
+        self.resonance.push(sample);
     }
 
     /// Samples so far.
@@ -205,6 +224,11 @@ impl SuperhumpHistory {
             free_longitude: padded(&unwrap_phase(&free_raw, 1)),
             forced_eccentricity,
             luminosity: self.luminosity.clone(),
+            resonance: if self.resonance.len() == n {
+                self.resonance.clone()
+            } else {
+                Vec::new()
+            },
             floor,
             growth,
             saturated: [times[from], t_end],
