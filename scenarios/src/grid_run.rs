@@ -280,6 +280,7 @@ pub fn run_grid_scene(
         dir: dir.to_path_buf(),
         summary,
         binary,
+        superhump: None,
     })
 }
 

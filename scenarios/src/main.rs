@@ -40,6 +40,7 @@ mod ring_validation;
 mod sph_binary_validation;
 mod spruit;
 mod study;
+mod superhump_sweep;
 mod superhump_validation;
 mod sweep;
 mod validate;

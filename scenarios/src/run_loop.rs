@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressStyle};
-use roche_diagnostics::BinaryDiskFigures;
+use roche_diagnostics::{BinaryDiskFigures, SuperhumpFigures};
 use roche_io::{AttrValue, Format, Series, Summary, snapshot_file_name};
 use roche_scene::{Gravity, Scene};
 
@@ -24,6 +24,8 @@ pub struct RunOutcome {
     /// The typed figures of a binary disk, where the run measured one (what sweeps and
     /// plots read; `summary` holds them as named for `summary.json`).
     pub binary: Option<BinaryDiskFigures>,
+    /// The superhump figures of an SPH binary run (what sweeps read).
+    pub superhump: Option<SuperhumpFigures>,
 }
 
 /// Samples of the time series per run, at least (rounded up to a multiple of the snapshots).

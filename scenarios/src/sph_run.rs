@@ -158,6 +158,7 @@ pub fn run_sph_scene(
         dir: dir.to_path_buf(),
         summary,
         binary,
+        superhump,
     })
 }
 

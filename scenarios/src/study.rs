@@ -149,6 +149,7 @@ pub fn run_study(study: &Study, origin: &str, dir: &Path) -> Result<RunOutcome, 
         dir: dir.to_path_buf(),
         summary,
         binary: None,
+        superhump: None,
     })
 }
 

@@ -3,9 +3,12 @@
 //! and its fitted exponential), the longitude of periastron `ϖ(t)` of both (with the
 //! precession fitted to the free vector's over the saturated phase), the disk at the resonance
 //! (the m = 3 amplitude at `r₃₁` with its noise floor, and the mass fraction beyond `r₃₁`) where
-//! the solver gives it, and the light curve's amplitude
+//! the solver gives it, the light curve `L(t)` with the saturated phase shaded, and its amplitude
 //! spectrum over the saturated phase against `f / f_orb`, with the orbital frequency, the
 //! superhump frequency the precession implies and the line found marked.
+//!
+//! `superhump_vs_q.png` of a sweep over the mass ratio: `ε(q)`, `e_sat(q)` and the growth rate
+//! (q) ([`superhump_vs_q`]).
 
 use std::f64::consts::TAU;
 use std::path::Path;
@@ -15,6 +18,9 @@ use roche_diagnostics::SuperhumpFigures;
 use roche_io::IoError;
 
 use crate::plots::{colour, draw_legend, png};
+use crate::superhump_sweep::{
+    PATTERSON_BAND, SUPERHUMP_ECCENTRICITY, SuperhumpPoint, dynamical_epsilon, patterson_epsilon,
+};
 
 /// Draws `s` into `path` under `title`.
 pub(crate) fn superhump(path: &Path, title: &str, s: &SuperhumpFigures) -> Result<(), IoError> {
@@ -55,7 +61,7 @@ pub(crate) fn superhump(path: &Path, title: &str, s: &SuperhumpFigures) -> Resul
         .max(e_hi * 1e-4)
         .min(0.5 * s.floor);
     let resonance = !s.resonance.is_empty();
-    let rows = if resonance { 4 } else { 3 };
+    let rows = if resonance { 5 } else { 4 };
     png(path, (1100, 400 * rows as u32), |root| {
         let root = root
             .titled(title, ("sans-serif", 22))
@@ -244,6 +250,46 @@ pub(crate) fn superhump(path: &Path, title: &str, s: &SuperhumpFigures) -> Resul
             draw_legend(&mut panel, SeriesLabelPosition::UpperLeft)?;
         }
 
+        let (l_lo, l_hi) = s
+            .luminosity
+            .iter()
+            .filter(|l| l.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &l| {
+                (a.min(l), b.max(l))
+            });
+        if l_lo.is_finite() {
+            let pad = 0.05 * (l_hi - l_lo).max(1e-300);
+            let mut light = ChartBuilder::on(&panels[rows - 2])
+                .caption(
+                    "light curve L(t): the viscous dissipation rate",
+                    ("sans-serif", 18),
+                )
+                .margin(12)
+                .x_label_area_size(40)
+                .y_label_area_size(80)
+                .build_cartesian_2d(t_lo..t_hi, (l_lo - pad)..(l_hi + pad))
+                .map_err(|e| e.to_string())?;
+            light
+                .configure_mesh()
+                .x_desc("t (one orbit = 2 pi)")
+                .y_label_formatter(&|v| format!("{v:.2e}"))
+                .label_style(("sans-serif", 14))
+                .draw()
+                .map_err(|e| e.to_string())?;
+            light
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(s0, l_lo - pad), (s1, l_hi + pad)],
+                    red.mix(0.10).filled(),
+                )))
+                .map_err(|e| e.to_string())?;
+            light
+                .draw_series(LineSeries::new(
+                    s.times.iter().copied().zip(s.luminosity.iter().copied()),
+                    blue.stroke_width(1),
+                ))
+                .map_err(|e| e.to_string())?;
+        }
+
         let (f, a) = (&s.spectrum.0, &s.spectrum.1);
         let f_orb = 1.0 / TAU;
         let shown: Vec<(f64, f64)> = f
@@ -316,4 +362,258 @@ pub(crate) fn superhump(path: &Path, title: &str, s: &SuperhumpFigures) -> Resul
         draw_legend(&mut bottom, SeriesLabelPosition::UpperRight)?;
         Ok(())
     })
+}
+
+/// `superhump_vs_q.png` of a sweep over the mass ratio ([`crate::superhump_sweep`]): the
+/// period excess from the precession (and from the light curve, where detected) against the
+/// dynamical `ε(r₃₁)` and the Patterson et al. (2005) band; the saturated free eccentricity
+/// with the superhump threshold and the noise floor; the growth rate per orbit, where found.
+/// Filled markers superhump, open ones do not.
+pub(crate) fn superhump_vs_q(path: &Path, points: &[SuperhumpPoint]) -> Result<(), IoError> {
+    let mut points: Vec<SuperhumpPoint> = points
+        .iter()
+        .copied()
+        .filter(|p| p.q.is_finite() && p.q > 0.0)
+        .collect();
+    if points.is_empty() {
+        return Err(IoError::new(path, "no (q, superhump) point to plot"));
+    }
+    points.sort_by(|a, b| a.q.total_cmp(&b.q));
+    let q_hi = points.last().map_or(1.0, |p| p.q) * 1.12;
+    let q_lo = 0.0;
+    let curve = |f: fn(f64) -> f64| -> Vec<(f64, f64)> {
+        (1..=200)
+            .map(|k| q_hi * k as f64 / 200.0)
+            .map(|q| (q, f(q)))
+            .collect()
+    };
+    let dynamical = curve(dynamical_epsilon);
+    let patterson = [1.0 - PATTERSON_BAND, 1.0, 1.0 + PATTERSON_BAND].map(|k| {
+        curve(patterson_epsilon)
+            .into_iter()
+            .map(|(q, e)| (q, k * e))
+            .collect::<Vec<_>>()
+    });
+    let eps_points: Vec<(f64, f64, f64, bool)> = points
+        .iter()
+        .filter_map(|p| {
+            p.epsilon_precession
+                .map(|(e, s)| (p.q, e, s, p.superhumps()))
+        })
+        .collect();
+    let light: Vec<(f64, f64, f64)> = points
+        .iter()
+        .filter_map(|p| {
+            p.epsilon_light_curve
+                .filter(|l| l.2)
+                .map(|(e, s, _)| (p.q, e, s))
+        })
+        .collect();
+    let eps_hi = dynamical
+        .iter()
+        .map(|p| p.1)
+        .chain(eps_points.iter().map(|p| p.1 + p.2))
+        .chain(light.iter().map(|p| p.1 + p.2))
+        .fold(0.01f64, f64::max)
+        * 1.1;
+    let eps_lo = eps_points.iter().map(|p| p.1 - p.2).fold(0.0f64, f64::min) * 1.1;
+    let e_all = points
+        .iter()
+        .flat_map(|p| [p.saturated_eccentricity, p.floor])
+        .filter(|e| e.is_finite() && *e > 0.0);
+    let e_hi = e_all.clone().fold(SUPERHUMP_ECCENTRICITY, f64::max) * 2.0;
+    let e_lo = e_all.fold(SUPERHUMP_ECCENTRICITY, f64::min) * 0.5;
+    let growth: Vec<(f64, f64, f64, bool)> = points
+        .iter()
+        .filter_map(|p| {
+            p.growth_rate
+                .map(|(g, s)| (p.q, g * TAU, s * TAU, p.superhumps()))
+        })
+        .collect();
+    let g_hi = growth.iter().fold(0.01f64, |m, p| m.max(p.1 + p.2)) * 1.15;
+    png(path, (1000, 1200), |root| {
+        let root = root
+            .titled(
+                "Superhumps against the mass ratio (filled: superhumps)",
+                ("sans-serif", 22),
+            )
+            .map_err(|e| e.to_string())?;
+        let panels = root.split_evenly((3, 1));
+        let blue = colour(0, 3);
+        let green = colour(1, 3);
+        let red = colour(2, 3);
+        let grey = RGBColor(120, 120, 120);
+        let marker = |(q, v): (f64, f64), filled: bool, c: RGBColor| {
+            let style = if filled {
+                c.filled()
+            } else {
+                c.stroke_width(2)
+            };
+            Circle::new((q, v), 5, style)
+        };
+
+        let mut top = ChartBuilder::on(&panels[0])
+            .caption("period excess eps = P_sh / P_orb - 1", ("sans-serif", 18))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(80)
+            .build_cartesian_2d(q_lo..q_hi, eps_lo..eps_hi)
+            .map_err(|e| e.to_string())?;
+        top.configure_mesh()
+            .x_desc("q = M2 / M1")
+            .label_style(("sans-serif", 14))
+            .draw()
+            .map_err(|e| e.to_string())?;
+        top.draw_series(LineSeries::new(dynamical, BLACK.stroke_width(2)))
+            .map_err(|e| e.to_string())?
+            .label("dynamical eps at r31 (Hirose & Osaki 1990), an upper limit")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], BLACK.stroke_width(2)));
+        let [low, mid, high] = patterson;
+        top.draw_series(LineSeries::new(mid, grey.stroke_width(1)))
+            .map_err(|e| e.to_string())?
+            .label("Patterson et al. 2005, 0.18 q + 0.29 q^2, and +-30 %")
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], grey));
+        for band in [low, high] {
+            top.draw_series(DashedLineSeries::new(band, 6, 4, grey.stroke_width(1)))
+                .map_err(|e| e.to_string())?;
+        }
+        top.draw_series(
+            eps_points
+                .iter()
+                .map(|&(q, e, s, _)| ErrorBar::new_vertical(q, e - s, e, e + s, blue, 8)),
+        )
+        .map_err(|e| e.to_string())?;
+        top.draw_series(
+            eps_points
+                .iter()
+                .map(|&(q, e, _, f)| marker((q, e), f, blue)),
+        )
+        .map_err(|e| e.to_string())?
+        .label("from the precession of the free mode")
+        .legend(move |(x, y)| Circle::new((x + 12, y), 5, blue.filled()));
+        if !light.is_empty() {
+            top.draw_series(
+                light
+                    .iter()
+                    .map(|&(q, e, s)| ErrorBar::new_vertical(q, e - s, e, e + s, green, 8)),
+            )
+            .map_err(|e| e.to_string())?;
+            top.draw_series(
+                light
+                    .iter()
+                    .map(|&(q, e, _)| TriangleMarker::new((q, e), 7, green.filled())),
+            )
+            .map_err(|e| e.to_string())?
+            .label("from the light curve (+- 1/T)")
+            .legend(move |(x, y)| TriangleMarker::new((x + 12, y), 7, green.filled()));
+        }
+        draw_legend(&mut top, SeriesLabelPosition::UpperLeft)?;
+
+        let mut middle = ChartBuilder::on(&panels[1])
+            .caption(
+                "saturated free eccentricity (mean over the saturated phase)",
+                ("sans-serif", 18),
+            )
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(80)
+            .build_cartesian_2d(q_lo..q_hi, (e_lo..e_hi).log_scale())
+            .map_err(|e| e.to_string())?;
+        middle
+            .configure_mesh()
+            .x_desc("q = M2 / M1")
+            .y_label_formatter(&|v| format!("{v:.0e}"))
+            .label_style(("sans-serif", 14))
+            .draw()
+            .map_err(|e| e.to_string())?;
+        middle
+            .draw_series(DashedLineSeries::new(
+                [
+                    (q_lo, SUPERHUMP_ECCENTRICITY),
+                    (q_hi, SUPERHUMP_ECCENTRICITY),
+                ],
+                6,
+                4,
+                red.stroke_width(2),
+            ))
+            .map_err(|e| e.to_string())?
+            .label(format!("superhump threshold e = {SUPERHUMP_ECCENTRICITY}"))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], red));
+        middle
+            .draw_series(LineSeries::new(
+                points.iter().map(|p| (p.q, p.floor.max(e_lo))),
+                BLACK.stroke_width(1),
+            ))
+            .map_err(|e| e.to_string())?
+            .label("noise floor")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], BLACK));
+        middle
+            .draw_series(points.iter().map(|p| {
+                marker(
+                    (p.q, p.saturated_eccentricity.max(e_lo)),
+                    p.superhumps(),
+                    blue,
+                )
+            }))
+            .map_err(|e| e.to_string())?
+            .label("e_free")
+            .legend(move |(x, y)| Circle::new((x + 12, y), 5, blue.filled()));
+        draw_legend(&mut middle, SeriesLabelPosition::UpperRight)?;
+
+        let mut bottom = ChartBuilder::on(&panels[2])
+            .caption(
+                "growth rate of e_free (per orbit), where an exponential phase is found",
+                ("sans-serif", 18),
+            )
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(80)
+            .build_cartesian_2d(q_lo..q_hi, 0.0..g_hi)
+            .map_err(|e| e.to_string())?;
+        bottom
+            .configure_mesh()
+            .x_desc("q = M2 / M1")
+            .label_style(("sans-serif", 14))
+            .draw()
+            .map_err(|e| e.to_string())?;
+        bottom
+            .draw_series(
+                growth
+                    .iter()
+                    .map(|&(q, g, s, _)| ErrorBar::new_vertical(q, g - s, g, g + s, blue, 8)),
+            )
+            .map_err(|e| e.to_string())?;
+        bottom
+            .draw_series(growth.iter().map(|&(q, g, _, f)| marker((q, g), f, blue)))
+            .map_err(|e| e.to_string())?;
+        Ok(())
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_sweep_plot_is_drawn() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("superhump_vs_q.png");
+        let points: Vec<SuperhumpPoint> = [0.05, 0.1, 0.2, 0.3]
+            .iter()
+            .map(|&q| SuperhumpPoint {
+                q,
+                saturated_eccentricity: if q < 0.25 { 0.08 } else { 0.005 },
+                floor: 3e-4,
+                saturated_record: 50.0 * TAU,
+                growth_rate: (q < 0.25).then_some((0.02 * q / 0.1, 0.002)),
+                epsilon_precession: Some((0.8 * dynamical_epsilon(q), 5e-4)),
+                epsilon_light_curve: (q == 0.1).then_some((0.03, 0.005, true)),
+                epsilon_dynamical: dynamical_epsilon(q),
+            })
+            .collect();
+        superhump_vs_q(&path, &points).unwrap();
+        let bytes = std::fs::read(&path).unwrap();
+        assert!(bytes.len() > 1000 && bytes.starts_with(b"\x89PNG\r\n\x1a\n"));
+        assert!(superhump_vs_q(&path, &[]).is_err());
+    }
 }

@@ -22,6 +22,12 @@
 //! average. The three α are Shakura–Sunyaev normalised alike (`roche_diagnostics::alpha`:
 //! each the α of a Keplerian ν = α c²/Ω_K giving the same quantity), so their fits compare
 //! like with like.
+//!
+//! For SPH binary scenes, whose runs return the superhump figures, `"fits"` gets
+//! `"superhump"` ([`crate::superhump_sweep`]): per variant `q`, the saturated free
+//! eccentricity, the growth rate, `ε` from the precession and from the light curve beside the
+//! dynamical `ε(r₃₁)` and the Patterson et al. (2005) value, whether it superhumps, and the
+//! threshold in `q`; a second table prints them, and `superhump_vs_q.png` draws them.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -31,12 +37,14 @@ use std::time::Instant;
 
 use roche_diagnostics::{PowerLaw, power_law_fit};
 use roche_io::{FigureValue, Summary};
-use roche_scene::Scene;
+use roche_scene::{Gravity, Scene};
 use serde_json::{Map, Value, json};
 
 use crate::Failure;
 use crate::run::run_scene;
 use crate::spruit::{ALPHAS, MACH, PITCH, SpruitFigures, wkb_pitch_degrees};
+use crate::superhump_plots;
+use crate::superhump_sweep::{SuperhumpPoint, print_superhump_table, superhump_json};
 use crate::sweep_plots;
 
 /// One `--vary`: a dotted scene key and the values it takes, as typed.
@@ -147,7 +155,14 @@ pub fn variant_dir_name(index: usize, count: usize, pairs: &[(String, String)]) 
 
 /// How one variant ended.
 enum Status {
-    Ok(Summary, Option<SpruitFigures>),
+    Ok {
+        /// Its figures.
+        summary: Summary,
+        /// Its Spruit figures, for a binary disk whose annulus holds a ring.
+        spruit: Option<SpruitFigures>,
+        /// Its superhump figures, for an SPH binary run.
+        superhump: Option<SuperhumpPoint>,
+    },
     /// Its numbers went bad (or the run panicked): the others go on.
     Failed(String),
     /// A user error found only when the variant started (e.g. an unwritable directory).
@@ -167,7 +182,18 @@ impl VariantResult {
     /// finished and measured it (finite or not).
     fn scalar(&self, name: &str) -> Option<f64> {
         match &self.status {
-            Status::Ok(_, Some(spruit)) => spruit.get(name),
+            Status::Ok {
+                spruit: Some(spruit),
+                ..
+            } => spruit.get(name),
+            _ => None,
+        }
+    }
+
+    /// The superhump figures, if the variant finished and measured them.
+    fn superhump(&self) -> Option<SuperhumpPoint> {
+        match &self.status {
+            Status::Ok { superhump, .. } => *superhump,
             _ => None,
         }
     }
@@ -261,6 +287,10 @@ pub fn sweep_command(
     roche_io::write_text_atomic(&dir.join("sweep.json"), &text)
         .map_err(|e| Failure::User(e.to_string()))?;
     print_table(&vary, &results, total_wall, jobs, per_job);
+    let superhump = superhump_points(&results);
+    if !superhump.is_empty() {
+        print_superhump_table(&superhump);
+    }
     println!("sweep directory: {}", dir.display());
 
     if scenes[0].output.plots {
@@ -269,7 +299,7 @@ pub fn sweep_command(
 
     let failed = results
         .iter()
-        .filter(|r| !matches!(r.status, Status::Ok(..)))
+        .filter(|r| !matches!(r.status, Status::Ok { .. }))
         .count();
     let refused = results
         .iter()
@@ -323,7 +353,20 @@ fn run_all(
                     let status = match outcome {
                         Ok(Ok(outcome)) => {
                             let spruit = outcome.binary.as_ref().and_then(SpruitFigures::of);
-                            Status::Ok(outcome.summary, spruit)
+                            let q = match scenes[index].gravity {
+                                Gravity::Binary { q, .. } => Some(q),
+                                _ => None,
+                            };
+                            let superhump = outcome
+                                .superhump
+                                .as_ref()
+                                .zip(q)
+                                .map(|(s, q)| SuperhumpPoint::of(q, s));
+                            Status::Ok {
+                                summary: outcome.summary,
+                                spruit,
+                                superhump,
+                            }
                         }
                         Ok(Err(Failure::Numerical(m))) => Status::Failed(m),
                         Ok(Err(Failure::User(m))) => Status::Refused(m),
@@ -334,7 +377,7 @@ fn run_all(
                     };
                     let finished = done.fetch_add(1, Ordering::Relaxed) + 1;
                     match &status {
-                        Status::Ok(..) => eprintln!(
+                        Status::Ok { .. } => eprintln!(
                             "[{finished}/{count}] variant {index} ({label}): done in {wall_seconds:.2} s"
                         ),
                         Status::Failed(m) | Status::Refused(m) => {
@@ -407,6 +450,15 @@ fn fits(results: &[VariantResult]) -> Fits {
     Fits { alphas, pitch }
 }
 
+/// The variants with superhump figures, by index.
+fn superhump_points(results: &[VariantResult]) -> Vec<(usize, SuperhumpPoint)> {
+    results
+        .iter()
+        .enumerate()
+        .filter_map(|(i, r)| Some((i, r.superhump()?)))
+        .collect()
+}
+
 /// A finite number as JSON, `null` otherwise (JSON has no NaN or infinity).
 fn number(v: f64) -> Value {
     if v.is_finite() { json!(v) } else { Value::Null }
@@ -472,7 +524,7 @@ fn sweep_json(
                 "dir": rel_dir.display().to_string(),
             });
             let extra = match &r.status {
-                Status::Ok(summary, _) => json!({
+                Status::Ok { summary, .. } => json!({
                     "status": "ok",
                     "wall_seconds": number(r.wall_seconds),
                     "figures": scalar_figures(summary),
@@ -529,6 +581,10 @@ fn sweep_json(
             }),
         );
     }
+    let superhump = superhump_points(results);
+    if !superhump.is_empty() {
+        fit_fields.insert("superhump".into(), superhump_json(&superhump));
+    }
     let doc = json!({
         "scene": name,
         "vary": vary_json,
@@ -579,7 +635,7 @@ fn print_table(
         for ((_, value), w) in r.pairs.iter().zip(&widths) {
             row.push_str(&format!("  {value:<w$}"));
         }
-        let status = if matches!(r.status, Status::Ok(..)) {
+        let status = if matches!(r.status, Status::Ok { .. }) {
             "ok"
         } else {
             "FAILED"
@@ -620,7 +676,7 @@ fn draw_plots(dir: &Path, vary: &[Vary], results: &[VariantResult]) -> Result<()
             let points: Vec<(f64, f64)> = xs
                 .iter()
                 .zip(results)
-                .filter(|(_, r)| matches!(r.status, Status::Ok(..)))
+                .filter(|(_, r)| matches!(r.status, Status::Ok { .. }))
                 .map(|(&x, r)| (x, r.wall_seconds))
                 .collect();
             if !points.is_empty() {
@@ -649,6 +705,13 @@ fn draw_plots(dir: &Path, vary: &[Vary], results: &[VariantResult]) -> Result<()
         .collect();
     if alphas.iter().any(|(_, p)| !p.is_empty()) {
         sweep_plots::alpha_vs_mach(&dir.join("alpha_vs_mach.png"), &alphas).map_err(io)?;
+    }
+    let superhump: Vec<SuperhumpPoint> = superhump_points(results)
+        .into_iter()
+        .map(|(_, p)| p)
+        .collect();
+    if !superhump.is_empty() {
+        superhump_plots::superhump_vs_q(&dir.join("superhump_vs_q.png"), &superhump).map_err(io)?;
     }
     Ok(())
 }
@@ -713,7 +776,11 @@ mod tests {
                 VariantResult {
                     pairs: vec![("eos.sound_speed".into(), format!("{}", 1.0 / m))],
                     dir: PathBuf::from(format!("sw/{i}")),
-                    status: Status::Ok(summary, Some(spruit)),
+                    status: Status::Ok {
+                        summary,
+                        spruit: Some(spruit),
+                        superhump: None,
+                    },
                     wall_seconds: 0.5 + i as f64,
                 }
             })

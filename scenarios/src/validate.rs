@@ -1623,6 +1623,7 @@ pub fn validate_command(
                     dir,
                     summary,
                     binary: None,
+                    superhump: None,
                 }
             }
         };
