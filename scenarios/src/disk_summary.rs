@@ -442,7 +442,7 @@ pub(crate) fn push_superhump(summary: &mut Summary, s: &SuperhumpFigures) {
             "superhump_period",
             l.excess.superhump_period,
             "T",
-            "period of the light curve's strongest line between f_orb / 1.25 and f_orb - 2/T (saturated phase)",
+            "period of the light curve's strongest line between f_orb / 1.25 and f_orb - 1/T (saturated phase)",
         );
         summary.push(
             "period_excess_light_curve",

@@ -489,7 +489,7 @@ pub(crate) fn superhump_vs_q(path: &Path, points: &[SuperhumpPoint]) -> Result<(
                 .map(|&(q, e, _, f)| marker((q, e), f, blue)),
         )
         .map_err(|e| e.to_string())?
-        .label("from the precession of the free mode")
+        .label("from the precession of the free mode (open: no superhump)")
         .legend(move |(x, y)| Circle::new((x + 12, y), 5, blue.filled()));
         if !light.is_empty() {
             top.draw_series(
@@ -560,11 +560,13 @@ pub(crate) fn superhump_vs_q(path: &Path, points: &[SuperhumpPoint]) -> Result<(
             .legend(move |(x, y)| Circle::new((x + 12, y), 5, blue.filled()));
         draw_legend(&mut middle, SeriesLabelPosition::UpperRight)?;
 
+        let caption = if growth.is_empty() {
+            "growth rate of e_free (per orbit): no variant shows an exponential phase"
+        } else {
+            "growth rate of e_free (per orbit), where an exponential phase is found"
+        };
         let mut bottom = ChartBuilder::on(&panels[2])
-            .caption(
-                "growth rate of e_free (per orbit), where an exponential phase is found",
-                ("sans-serif", 18),
-            )
+            .caption(caption, ("sans-serif", 18))
             .margin(12)
             .x_label_area_size(40)
             .y_label_area_size(80)

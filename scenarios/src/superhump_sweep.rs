@@ -6,7 +6,7 @@
 //! A variant **superhumps** when its free eccentricity over the saturated phase reaches
 //! [`SUPERHUMP_ECCENTRICITY`] and precesses prograde slower than the binary (a positive period
 //! excess), and, where its saturated record `T` is long enough for the light curve to
-//! separate a line at that excess from the orbit (`T > 2 (1 + ε) P_orb / ε`, the band of
+//! separate a line at that excess from the orbit (`T > (1 + ε) P_orb / ε`, the band of
 //! [`roche_diagnostics::light_curve_superhump`]), the light curve's line is detected. The threshold in `q` lies
 //! between the largest `q` that superhumps and the smallest larger `q` that does not; it is
 //! *located* when the variants below it all superhump and those above it all do not.
@@ -88,7 +88,7 @@ impl SuperhumpPoint {
         let Some((epsilon, _)) = self.epsilon_precession.filter(|&(e, _)| e > 0.0) else {
             return false;
         };
-        let separable = self.saturated_record > 2.0 * (1.0 + epsilon) * TAU / epsilon;
+        let separable = self.saturated_record > (1.0 + epsilon) * TAU / epsilon;
         self.saturated_eccentricity >= SUPERHUMP_ECCENTRICITY
             && (!separable || self.epsilon_light_curve.is_some_and(|l| l.2))
     }
@@ -163,7 +163,7 @@ pub(crate) fn superhump_json(points: &[(usize, SuperhumpPoint)]) -> Value {
     });
     json!({
         "criterion": format!(
-            "superhumps: saturated free e >= {SUPERHUMP_ECCENTRICITY}, prograde precession slower than the binary (eps > 0), and a detected light-curve line where the saturated record T > 2 (1 + eps) P_orb / eps can separate one from the orbit"
+            "superhumps: saturated free e >= {SUPERHUMP_ECCENTRICITY}, prograde precession slower than the binary (eps > 0), and a detected light-curve line where the saturated record T > (1 + eps) P_orb / eps can separate one from the orbit"
         ),
         "dynamical": "eps_dyn(r31) = omega_dyn / (Omega_orb - omega_dyn) (Hirose & Osaki 1990), an upper limit",
         "patterson_2005": "eps = 0.18 q + 0.29 q^2 (Patterson et al. 2005, eq. 8; a loose +-30 % band only)",
@@ -261,7 +261,7 @@ mod tests {
         let t = superhump_threshold(&points).unwrap();
         assert_eq!((t.last_superhumping, t.first_quiet), (0.2, Some(0.25)));
         assert!(t.located);
-        // 20 orbits cannot separate eps = 0.02 from the orbit (that takes 102): the light curve
+        // 20 orbits cannot separate eps = 0.02 from the orbit (that takes 51): the light curve
         // is not asked. In 150 orbits it is, and an undetected line stops a superhump, which
         // below a superhumping variant unlocates the threshold.
         points[0].epsilon_light_curve = Some((0.02, 0.01, false));

@@ -11,15 +11,20 @@
 //! ```
 //!
 //! From the light curve, the strongest line of its spectrum ([`crate::periodogram`]) with
-//! `f_orb / (1 + ε_max) ≤ f ≤ f_orb − 2/T` is the superhump, and
+//! `f_orb / (1 + ε_max) ≤ f ≤ f_orb − 1/T` is the superhump, and
 //!
 //! ```text
 //! ε = f_orb / f_sh − 1,     σ_ε = f_orb σ_f / f_sh²,   σ_f = 1/T (the Rayleigh resolution)
 //! ```
 //!
-//! The band stops short of `f_orb` by the window's main-lobe half width `2/T`, so that an
-//! orbital line cannot pass for the superhump: a superhump is found only in a record
-//! `T > 2 (1 + ε) / (ε f_orb)`, about 35 orbits at `ε = 0.06`. A line is detected when it
+//! The band stops short of `f_orb` by one resolution `1/T`, so that an orbital line cannot pass
+//! for the superhump: its peak lies within a fraction of a bin of `f_orb`, outside the band,
+//! and its Hann main lobe falls without a local maximum to its first null at `2/T` (halved at
+//! `1/T`); its sidelobes, beyond `2/T`, fail the main-lobe test below. A superhump is found
+//! only in a record `T > (1 + ε) / (ε f_orb)`, about 18 orbits at `ε = 0.06` and 34 at
+//! `ε = 0.03`. Where an orbital line is present within `2/T` of the superhump, their main lobes
+//! overlap and pull the superhump's frequency by a fraction of `1/T`, its quoted error. A line
+//! is detected when it
 //! stands [`DETECTION_CONTRAST`] times above the band's median amplitude (for noise alone the
 //! amplitudes are Rayleigh-distributed, and a bin reaches that level with probability
 //! `exp(−(5 · 1.18)² / 2) ≈ 3e-8`) and is a main lobe, not a sidelobe of the orbital line. The two measurements agree within their errors when the
@@ -59,14 +64,14 @@ pub struct LightCurveSuperhump {
 
 /// The superhump of a light curve's spectrum against the orbital frequency `orbital_frequency`
 /// (cycles per unit time, `1/P_orb`): its strongest line with
-/// `f_orb / (1 + MAX_PERIOD_EXCESS) ≤ f ≤ f_orb − 2/T`, or `None` if that band holds no peak
+/// `f_orb / (1 + MAX_PERIOD_EXCESS) ≤ f ≤ f_orb − 1/T`, or `None` if that band holds no peak
 /// (as when the record is too short to separate a superhump from the orbit).
 pub fn light_curve_superhump(
     spectrum: &AmplitudeSpectrum,
     orbital_frequency: f64,
 ) -> Option<LightCurveSuperhump> {
-    let band = orbital_frequency / (1.0 + MAX_PERIOD_EXCESS)
-        ..=orbital_frequency - 2.0 * spectrum.resolution();
+    let band =
+        orbital_frequency / (1.0 + MAX_PERIOD_EXCESS)..=orbital_frequency - spectrum.resolution();
     let peak = spectrum.peak(band)?;
     let f_sh = peak.frequency;
     Some(LightCurveSuperhump {
@@ -163,14 +168,39 @@ mod tests {
 
     #[test]
     fn a_short_record_does_not_resolve_the_superhump() {
-        // 20 orbits at ε = 0.062: f_orb − f_sh = 0.0093 < 2/T = 0.0159, so the line falls
-        // outside the band and no superhump is detected; 40 orbits resolve it.
-        let (dt, l) = light_curve(0.058101, 0.0, 20);
+        // 12 orbits at ε = 0.062: f_orb − f_sh = 0.0093 < 1/T = 0.0133, so the line falls
+        // outside the band and no superhump is detected; 30 orbits (1/T = 0.0053) detect it
+        // (contrast 13). Between, at 20–24 orbits, the line is in the band but the band is only
+        // 4–5 resolutions wide and the line's own lobe raises its median: contrast 3–4.4, not
+        // detected.
+        let (dt, l) = light_curve(0.058101, 0.0, 12);
         let spectrum = AmplitudeSpectrum::of_even_series(dt, &l, 8);
         let sh = light_curve_superhump(&spectrum, 1.0 / TAU);
         assert!(sh.is_none_or(|s| !s.detected), "{sh:?}");
-        let (dt, l) = light_curve(0.058101, 0.0, 40);
+        let (dt, l) = light_curve(0.058101, 0.0, 30);
         let spectrum = AmplitudeSpectrum::of_even_series(dt, &l, 8);
         assert!(light_curve_superhump(&spectrum, 1.0 / TAU).is_some_and(|s| s.detected));
+    }
+
+    #[test]
+    fn the_skirt_of_an_orbital_line_is_no_superhump() {
+        // The band's edge at f_orb − 1/T lies on the main lobe of a strong orbital line
+        // (0.1, over 2 % noise and no superhump) for records of 10 to 60 orbits: no line is
+        // detected there. The control: the band taken to f_orb itself finds the orbital line.
+        for orbits in [10, 15, 20, 30, 45, 60] {
+            let dt = TAU / 20.0;
+            let n = 20 * orbits;
+            let e = deterministic_noise(n, 0x9e37_79b9_7f4a_7c15);
+            let l: Vec<f64> = (0..n)
+                .map(|k| 1.0 + 0.1 * (k as f64 * dt).cos() + 0.02 * e[k])
+                .collect();
+            let spectrum = AmplitudeSpectrum::of_even_series(dt, &l, 8);
+            let sh = light_curve_superhump(&spectrum, 1.0 / TAU);
+            assert!(sh.is_none_or(|s| !s.detected), "{orbits} orbits: {sh:?}");
+            let whole = spectrum
+                .peak(1.0 / TAU / 1.25..=1.0 / TAU)
+                .expect("the orbital line");
+            assert!((whole.frequency * TAU - 1.0).abs() < 0.1 / orbits as f64);
+        }
     }
 }
