@@ -1,11 +1,12 @@
 //! The one serializer of the disk measurements: the typed figures of
 //! [`roche_diagnostics::binary_disk`] and [`roche_diagnostics::disk_alpha`] named, with units
-//! and descriptions, for `summary.json`, and the binary profiles `roche plot` draws read back
-//! from it. Every key of those figures is spelled here and nowhere else.
+//! and descriptions, for `summary.json`, and what `roche plot` draws read back from it (the
+//! binary profiles, and the superhump samples measured again). Every key of those figures is
+//! spelled here and nowhere else.
 
 use roche_diagnostics::{
-    AlphaProfiles, AnnulusAlpha, BinaryDiskFigures, DiskAlphaFigures, DiskRadii, SuperhumpFigures,
-    Winding,
+    AlphaProfiles, AnnulusAlpha, BinaryDiskFigures, DiskAlphaFigures, DiskRadii, ResonanceSample,
+    SuperhumpFigures, SuperhumpHistory, Winding,
 };
 use roche_io::{FigureValue, Series, Summary};
 
@@ -316,6 +317,12 @@ pub(crate) fn push_superhump(summary: &mut Summary, s: &SuperhumpFigures) {
         "longitude of periastron of that vector in inertial axes, unwrapped",
     );
     summary.push(
+        "superhump_luminosity",
+        s.luminosity.clone(),
+        "E T-1",
+        "L(t): the luminosity proxy at each sample (SPH: the viscous dissipation rate)",
+    );
+    summary.push(
         "superhump_free_eccentricity",
         s.free_eccentricity.clone(),
         "1",
@@ -342,6 +349,15 @@ pub(crate) fn push_superhump(summary: &mut Summary, s: &SuperhumpFigures) {
             s.resonance.iter().map(|r| r.m3_floor).collect::<Vec<f64>>(),
             "1",
             "its shot-noise floor (sum m^2)^(1/2) / sum m over that annulus at each sample",
+        );
+        summary.push(
+            "superhump_mass_beyond_r31",
+            s.resonance
+                .iter()
+                .map(|r| r.mass_beyond)
+                .collect::<Vec<f64>>(),
+            "M",
+            "mass between r31 and 0.60 a/(1+q) at each sample",
         );
         summary.push(
             "superhump_mass_fraction_beyond_r31",
@@ -685,6 +701,43 @@ pub(crate) fn binary_profiles<'a>(
 }
 
 /// The list of numbers called `name` in `summary`.
+/// The superhump samples of a run read back from its summary, measured again: the figures
+/// [`push_superhump`] wrote them from (`None` if the summary holds no superhump samples). The
+/// eccentricity vector is rebuilt from its length and longitude, so the figures agree with
+/// the run's to rounding.
+pub(crate) fn superhump_from_summary(summary: &Summary) -> Option<SuperhumpFigures> {
+    let times = numbers(summary, "superhump_times")?;
+    let e = numbers(summary, "superhump_eccentricity")?;
+    let varpi = numbers(summary, "superhump_periastron_longitude")?;
+    let luminosity = numbers(summary, "superhump_luminosity")?;
+    let floor = number(summary, "eccentricity_noise_floor")?;
+    let n = times.len();
+    if [e.len(), varpi.len(), luminosity.len()] != [n; 3] {
+        return None;
+    }
+    let resonance = [
+        "superhump_m3_at_r31",
+        "superhump_m3_floor",
+        "superhump_mass_beyond_r31",
+        "superhump_mass_fraction_beyond_r31",
+    ]
+    .map(|name| numbers(summary, name).filter(|v| v.len() == n));
+    let mut history = SuperhumpHistory::new();
+    for k in 0..n {
+        let (sin, cos) = varpi[k].sin_cos();
+        history.push(times[k], [e[k] * cos, e[k] * sin], luminosity[k]);
+        if let [Some(a), Some(f), Some(m), Some(x)] = resonance {
+            history.push_resonance(ResonanceSample {
+                m3_amplitude: a[k],
+                m3_floor: f[k],
+                mass_beyond: m[k],
+                mass_fraction_beyond: x[k],
+            });
+        }
+    }
+    history.finish(1.0, floor)
+}
+
 fn numbers<'a>(summary: &'a Summary, name: &str) -> Option<&'a [f64]> {
     match &summary.get(name)?.value {
         FigureValue::Numbers(values) => Some(values),
@@ -698,5 +751,68 @@ fn number(summary: &Summary, name: &str) -> Option<f64> {
         FigureValue::Number(x) => Some(x),
         FigureValue::Integer(k) => Some(k as f64),
         _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::TAU;
+
+    #[test]
+    fn superhump_samples_read_back_give_the_runs_figures() {
+        // A planted superhumping run (Ω_orb = 1, 80 orbits at 20 samples per orbit: e grows
+        // as 1e-3 exp(t/30) to 0.1 and precesses at 0.03, a forced 0.01 turns with the binary,
+        // L is modulated at the synodic frequency), its figures written to summary.json and
+        // read back: the figures measured again agree with the run's to 1e-9 (the vector is
+        // rebuilt from its length and longitude, exact to rounding). The control: without the
+        // light curve read back (L replaced by its mean) the superhump line is lost.
+        let mut history = SuperhumpHistory::new();
+        for k in 0..1600 {
+            let t = k as f64 * TAU / 20.0;
+            let e = (1e-3 * (t / 30.0).exp()).min(0.1);
+            let varpi = 0.3 + 0.03 * t;
+            let (s, c) = t.sin_cos();
+            let l = 1.0 + 0.02 * (e / 0.1) * ((1.0 - 0.03) * t).cos();
+            history.push(
+                t,
+                [e * varpi.cos() + 0.01 * c, e * varpi.sin() + 0.01 * s],
+                l,
+            );
+            history.push_resonance(ResonanceSample {
+                m3_amplitude: 0.1,
+                m3_floor: 0.05,
+                mass_beyond: 1e-4 * e,
+                mass_fraction_beyond: e,
+            });
+        }
+        let run = history.finish(1.0, 1e-3).expect("figures");
+        let mut summary = Summary::new();
+        push_superhump(&mut summary, &run);
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("summary.json");
+        roche_io::write_summary(&path, &summary).unwrap();
+        let back = roche_io::read_summary(&path).unwrap();
+        let again = superhump_from_summary(&back).expect("figures read back");
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1e-300);
+        assert!(close(
+            run.precession.unwrap().rate,
+            again.precession.unwrap().rate
+        ));
+        assert!(close(
+            run.saturated_eccentricity,
+            again.saturated_eccentricity
+        ));
+        assert!(close(run.forced_eccentricity, again.forced_eccentricity));
+        let (lc, lc_again) = (run.light_curve.unwrap(), again.light_curve.unwrap());
+        assert!(lc.detected && lc_again.detected);
+        assert!(close(lc.excess.epsilon, lc_again.excess.epsilon));
+        assert_eq!(again.resonance.len(), run.resonance.len());
+        assert_eq!(again.resonance[100], run.resonance[100]);
+
+        let mut flat = back.clone();
+        flat.push("superhump_luminosity", vec![1.0; 1600], "E T-1", "");
+        let dark = superhump_from_summary(&flat).expect("figures");
+        assert!(dark.light_curve.is_none_or(|l| !l.detected));
     }
 }

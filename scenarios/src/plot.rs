@@ -1,7 +1,8 @@
 //! `roche plot RUN`: redraws a run directory's PNGs from its files, with no simulation.
 //!
 //! Reads `scene.toml` (the resolved scene), the `snap-NNNN.nc` snapshots, `series.nc` (SPH)
-//! and `summary.json` (the α and mode profiles of a binary grid run), and draws the same
+//! and `summary.json` (the α and mode profiles of a binary grid run, the superhump samples of
+//! an SPH binary run), and draws the same
 //! figures a fresh run draws, through the same functions ([`crate::sph_run::sph_figures`],
 //! [`crate::grid_run::grid_figures`]). Only PNG files are written (atomically); nothing
 //! else in the directory is touched. The figures are drawn whatever the scene's
@@ -14,13 +15,14 @@ use roche_io::{GridCoordinates, GridSnapshot, IoError, ParticleSnapshot, Series,
 use roche_scene::{Disk, Gravity, Scene};
 
 use crate::Failure;
-use crate::disk_summary::binary_profiles;
+use crate::disk_summary::{binary_profiles, superhump_from_summary};
 use crate::grid_run::{
     GridPlotData, PlotMesh, azimuthal_average, grid_figures, ring_angular_momentum,
     shock_tube_exact,
 };
 use crate::ring_analysis::{self, RingProfiles, RingSnapshot};
 use crate::sph_run::sph_figures;
+use crate::superhump_plots;
 
 /// `roche plot`: redraws the PNGs of the run directory `run` and prints the files written.
 pub fn plot_command(run: &Path) -> Result<ExitCode, Failure> {
@@ -138,7 +140,23 @@ fn plot_sph(dir: &Path, scene: &Scene, snapshots: &[PathBuf]) -> Result<Vec<Path
             smoothing,
         },
     );
-    sph_figures(dir, scene, ring.as_ref(), &series, &snaps).map_err(user)
+    let mut written = sph_figures(dir, scene, ring.as_ref(), &series, &snaps).map_err(user)?;
+    // A binary run's superhump samples, measured again from summary.json.
+    let summary_path = dir.join("summary.json");
+    if summary_path.is_file() {
+        let summary = read_summary(&summary_path).map_err(user)?;
+        if let Some(s) = superhump_from_summary(&summary) {
+            let path = dir.join("superhump.png");
+            superhump_plots::superhump(
+                &path,
+                &format!("{}: superhump measurement", scene.name),
+                &s,
+            )
+            .map_err(user)?;
+            written.push(path);
+        }
+    }
+    Ok(written)
 }
 
 fn plot_grid(dir: &Path, scene: &Scene, snapshots: &[PathBuf]) -> Result<Vec<PathBuf>, Failure> {

@@ -110,6 +110,22 @@ fn plot_redraws_an_sph_ring_run() {
 }
 
 #[test]
+fn plot_redraws_an_sph_binary_runs_superhump_measurement() {
+    // Two orbits of a 400-particle superhump-growth disk: superhump.png measured again from
+    // the samples in summary.json, byte for byte the run's own.
+    redraws(
+        "scenarios/superhump-growth.toml",
+        &[
+            "sph.particles=400",
+            "sph.rings=10",
+            "run.t_end=12.6",
+            "run.snapshots=1",
+        ],
+        &["superhump.png", "conservation.png", "particles.png"],
+    );
+}
+
+#[test]
 fn plot_of_a_missing_run_directory_is_a_user_error() {
     let tmp = tempfile::tempdir().unwrap();
     let out = roche(tmp.path(), &["plot", "/nonexistent"]);
