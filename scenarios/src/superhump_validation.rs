@@ -22,6 +22,13 @@
 //! per-particle ζ, and with the constant ν tenfold lower. The figures are each run's period
 //! excess from the precession of its free eccentricity vector, their spread, its free
 //! eccentricity over the last orbit, and the low-viscosity run's over the constant run's.
+//!
+//! `superhump-light-curve`: does the dissipation light curve of a superhumping disk show the
+//! superhump, at the period the precession gives (Murray 1996: "a periodic excess at the
+//! disc's binary-frame rotation period")? `superhump-light-curve.toml` (the same disk fed by an
+//! L1 stream for 120 orbits) beside its control without the m = 3 tide. The quick form is the
+//! full one: no shorter run separates the line from the orbit (at ε = 0.03 the saturated half
+//! must last 34 orbits), so the suite does not run it.
 
 use std::f64::consts::TAU;
 use std::path::Path;
@@ -34,6 +41,9 @@ use crate::run::run_scene;
 
 /// The scene.
 const SCENE: &str = include_str!("../superhump-growth.toml");
+
+/// The light-curve scene.
+const LIGHT_CURVE_SCENE: &str = include_str!("../superhump-light-curve.toml");
 
 /// The tide without its m = 3 order (orders 0–16 are the filtered tide's range).
 const WITHOUT_M3: &str = "gravity.tidal_modes=[0,1,2,4,5,6,7,8,9,10,11,12,13,14,15,16]";
@@ -206,5 +216,57 @@ pub fn growth_figures(quick: bool, dir: &Path) -> Result<Summary, Failure> {
         "1",
         "last-orbit e with the whole tide / without its m = 3 order",
     );
+    Ok(out)
+}
+
+/// `superhump-light-curve`: the fed disk with the whole tide and without its m = 3 order, 120
+/// orbits each (quick or not).
+pub fn light_curve_figures(_quick: bool, dir: &Path) -> Result<Summary, Failure> {
+    let origin = "validation problem superhump-light-curve";
+    let mut out = Summary::new();
+    for (label, extra) in [("full_tide", None), ("without_m3", Some(WITHOUT_M3))] {
+        let mut set = vec![format!("name=\"{label}\"")];
+        set.extend(extra.map(str::to_string));
+        let scene = Scene::parse(LIGHT_CURVE_SCENE, origin, &set)
+            .map_err(|e| Failure::User(e.to_string()))?;
+        let run = run_scene(&scene, origin, &dir.join(label), false)?;
+        let eps_light = number(&run.summary, "period_excess_light_curve");
+        let error = number(&run.summary, "period_excess_light_curve_error");
+        let eps_precession = number(&run.summary, "period_excess_precession");
+        let detected = matches!(
+            run.summary.get("superhump_detected").map(|f| &f.value),
+            Some(FigureValue::Text(t)) if t == "yes"
+        );
+        out.push(
+            format!("{label}.saturated_eccentricity"),
+            number(&run.summary, "saturated_eccentricity"),
+            "1",
+            "mean free eccentricity over the saturated phase",
+        );
+        out.push(
+            format!("{label}.superhump_contrast"),
+            number(&run.summary, "superhump_contrast"),
+            "1",
+            "the light curve's strongest line in the superhump band over the band's median amplitude",
+        );
+        out.push(
+            format!("{label}.superhump_detected"),
+            if detected { 1.0 } else { 0.0 },
+            "1",
+            "1 if that line is a main lobe standing 5 times above the median, else 0",
+        );
+        out.push(
+            format!("{label}.period_excess_light_curve"),
+            eps_light,
+            "1",
+            "eps = P_sh / P_orb - 1 of that line",
+        );
+        out.push(
+            format!("{label}.light_curve_minus_precession"),
+            (eps_light - eps_precession).abs() / error,
+            "1",
+            "|eps(light curve) - eps(precession)| over the light curve's resolution",
+        );
+    }
     Ok(out)
 }

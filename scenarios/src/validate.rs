@@ -1253,6 +1253,49 @@ const PROBLEMS: &[Problem] = &[
         ],
     },
     Problem {
+        name: "superhump-light-curve",
+        about: "the superhump-growth disk fed by an L1 stream for 120 orbits: its dissipation light curve shows the superhump at the period the precession gives; control: the tide without its m = 3 order (quick = full: not in the suite)",
+        kind: Kind::Runs(crate::superhump_validation::light_curve_figures),
+        targets: &[
+            Target {
+                figure: "full_tide.superhump_detected",
+                pick: Pick::Value,
+                bound: Bound::AtLeast(1.0),
+                why: "the light curve holds a superhump line, a main lobe 5 times its band's median (Murray 1996: the dissipation is modulated at the superhump period)",
+            },
+            Target {
+                figure: "full_tide.light_curve_minus_precession",
+                pick: Pick::Value,
+                bound: Bound::AtMost(1.0),
+                why: "the line's eps agrees with the precession's within the resolution 1/T: the modulation is the precessing disk's",
+            },
+            Target {
+                figure: "full_tide.period_excess_light_curve",
+                pick: Pick::Value,
+                bound: Bound::Within(0.0, 0.0374),
+                why: "P_sh longer than P_orb and below the dynamical eps(r31) = 0.0374 at q = 0.1",
+            },
+            Target {
+                figure: "full_tide.saturated_eccentricity",
+                pick: Pick::Value,
+                bound: Bound::AtLeast(0.02),
+                why: "the disk superhumps: its free mode saturates above the threshold of roche sweep's superhump figures",
+            },
+            Target {
+                figure: "without_m3.superhump_contrast",
+                pick: Pick::Value,
+                bound: Bound::AtMost(5.0),
+                why: "control: without the m = 3 tide the light curve shows no line at the detection contrast",
+            },
+            Target {
+                figure: "without_m3.saturated_eccentricity",
+                pick: Pick::Value,
+                bound: Bound::AtMost(0.02),
+                why: "control: without the m = 3 tide the free mode stays below the superhump threshold",
+            },
+        ],
+    },
+    Problem {
         name: "ring-viscosity-resolution",
         about: "the SPH thin-disk ring at particle spacing h/2, h/3, h/4 (same h)",
         kind: Kind::Runs(crate::ring_validation::resolution_figures),
