@@ -24,6 +24,8 @@ use roche_diagnostics::SuperhumpFigures;
 use roche_potential::Binary;
 use serde_json::{Value, json};
 
+use crate::sweep::number;
+
 /// The saturated free eccentricity a superhumping variant reaches. Laid on circular orbits, a
 /// disk starts with a free mode about as long as the tide's forced vector (0.0075 at q = 0.1 in
 /// `superhump-growth.toml`); without the tide's m = 3 order that mode decays to 0.002. A disk
@@ -124,11 +126,6 @@ pub(crate) fn superhump_threshold(points: &[SuperhumpPoint]) -> Option<Superhump
         first_quiet,
         located,
     })
-}
-
-/// A finite number as JSON, `null` otherwise.
-fn number(v: f64) -> Value {
-    if v.is_finite() { json!(v) } else { Value::Null }
 }
 
 /// The `"superhump"` entry of `sweep.json`'s fits: each variant's figures by index, and the

@@ -460,7 +460,7 @@ fn superhump_points(results: &[VariantResult]) -> Vec<(usize, SuperhumpPoint)> {
 }
 
 /// A finite number as JSON, `null` otherwise (JSON has no NaN or infinity).
-fn number(v: f64) -> Value {
+pub(crate) fn number(v: f64) -> Value {
     if v.is_finite() { json!(v) } else { Value::Null }
 }
 
