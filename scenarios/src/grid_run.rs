@@ -293,6 +293,7 @@ pub fn run_grid_scene(
         summary,
         binary,
         superhump,
+        ring,
     })
 }
 

@@ -5,15 +5,17 @@
 //! during a run (the last good snapshot is kept).
 
 // The rooms of the program, each depending only on those below it:
-// - the commands: `run` (and `check`), `plot`, `info`, with the run loop they share and the
-//   failure every command reports;
+// - the commands: `run` (and `check`), `compare` (both solvers on one scene), `plot`,
+//   `info`, with the run loop they share and the failure every command reports;
 // - the solver adapters: each solver from a scene to a run directory (`grid_run`,
 //   `sph_run`, `snapshot_start`) and its state offered to `roche-diagnostics` (`grid_disk`,
 //   `ring_analysis`, `acoustic_analysis`), the figures named for `summary.json`
 //   (`disk_summary`);
 // - the studies: `validate` and its problems (`*_validation`), `sweep` (with the Spruit
 //   figures it fits, `spruit`), `study` (convergence);
-// - the plots, drawn from typed figures: `plots`, `grid_plots`, `sweep_plots`.
+// - the plots, drawn from typed figures: `plots`, `grid_plots`, `sweep_plots`,
+//   `compare_plots`.
+mod compare;
 mod failure;
 mod info;
 mod plot;
@@ -33,6 +35,7 @@ mod alpha_validation;
 mod balance_validation;
 mod block_shock_validation;
 mod block_validation;
+mod compare_validation;
 mod diagnostic_validation;
 mod grid_validation;
 mod heemskerk_validation;
@@ -46,6 +49,7 @@ mod superhump_validation;
 mod sweep;
 mod validate;
 
+mod compare_plots;
 mod grid_plots;
 mod plots;
 mod superhump_plots;
@@ -88,12 +92,39 @@ enum Command {
         /// the scene's disk: the scene's [disk] becomes profile = "snapshot".
         #[arg(long, value_name = "SNAPSHOT")]
         from: Option<PathBuf>,
+        /// The solver of a scene that holds both [grid] and [sph] (`grid` or `sph`); its
+        /// default run directory is then <output dir>/<solver>.
+        #[arg(long)]
+        solver: Option<roche_scene::Solver>,
     },
-    /// Validate a scene and print it with every default filled in.
+    /// Validate a scene and print it with every default filled in (a scene with both
+    /// [grid] and [sph]: each solver's, unless --solver names one).
     Check {
         /// The scene file (TOML).
         scene: PathBuf,
         /// Override a scene key (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
+        /// Check the scene of this solver only (`grid` or `sph`).
+        #[arg(long)]
+        solver: Option<roche_scene::Solver>,
+    },
+    /// Run both solvers on a scene that holds [grid] and [sph], and compare their figures.
+    ///
+    /// Both solvers' scenes are validated before either runs; the runs share the threads and
+    /// go into DIR/grid and DIR/sph. DIR/compare.json lists every figure both measured (grid,
+    /// SPH, the difference and a known answer where there is one); a ring scene adds the two
+    /// profiles' agreement and compare_ring.png.
+    Compare {
+        /// The scene file (TOML), with both [grid] and [sph].
+        scene: PathBuf,
+        /// Comparison directory (default: the scene's output.dir, or runs/<name>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Worker threads in all, shared between the two runs (default: all cores).
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Override a scene key for both solvers (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
     },
@@ -158,7 +189,9 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let threads = match &cli.command {
-        Command::Run { threads, .. } | Command::Validate { threads, .. } => *threads,
+        Command::Run { threads, .. }
+        | Command::Validate { threads, .. }
+        | Command::Compare { threads, .. } => *threads,
         _ => None,
     };
     if threads == Some(0) {
@@ -185,10 +218,14 @@ fn main() -> ExitCode {
             out,
             set,
             from,
+            solver,
             ..
-        } => run::run_command(&scene, out.as_deref(), &set, from.as_deref())
+        } => run::run_command(&scene, out.as_deref(), &set, from.as_deref(), solver)
             .map(|_| ExitCode::SUCCESS),
-        Command::Check { scene, set } => run::check_command(&scene, &set),
+        Command::Check { scene, set, solver } => run::check_command(&scene, &set, solver),
+        Command::Compare {
+            scene, out, set, ..
+        } => compare::compare_command(&scene, &set, out.as_deref()),
         Command::Validate {
             names,
             json,

@@ -21,7 +21,7 @@ use crate::grid_run::{
     GridPlotData, PlotMesh, azimuthal_average, grid_figures, ring_angular_momentum,
     shock_tube_exact,
 };
-use crate::ring_analysis::{self, RingProfiles, RingSnapshot};
+use crate::ring_analysis::{self, RingAnalysis, RingProfiles, RingSnapshot};
 use crate::sph_run::sph_figures;
 use crate::superhump_plots;
 
@@ -118,29 +118,8 @@ fn plot_sph(dir: &Path, scene: &Scene, snapshots: &[PathBuf]) -> Result<Vec<Path
         ends.extend(snapshots.last().filter(|_| snapshots.len() > 1));
         ends
     };
-    let mut snaps = Vec::with_capacity(wanted.len());
-    for path in wanted {
-        let s = ParticleSnapshot::read(path).map_err(user)?;
-        snaps.push(RingSnapshot {
-            time: s.time,
-            x: s.x,
-            y: s.y,
-            vx: s.vx,
-            vy: s.vy,
-            mass: s.mass,
-            // Snapshots hold no forces: the pair-torque figures are the run's alone.
-            ax: Vec::new(),
-            ay: Vec::new(),
-        });
-    }
-    let smoothing = scene.sph.as_ref().map_or(0.0, |s| s.h);
-    let ring = ring_analysis::analyse(
-        scene,
-        RingProfiles::Particles {
-            snaps: &snaps,
-            smoothing,
-        },
-    );
+    let snaps = particle_snapshots(&wanted)?;
+    let ring = particle_ring(scene, &snaps);
     let mut written = sph_figures(dir, scene, ring.as_ref(), &series, &snaps).map_err(user)?;
     written.extend(superhump_figures(dir, scene)?);
     Ok(written)
@@ -202,32 +181,10 @@ fn plot_grid(dir: &Path, scene: &Scene, snapshots: &[PathBuf]) -> Result<Vec<Pat
         GridCoordinates::Polar { .. } => None,
     };
 
-    // The ring measurement from every snapshot's azimuthally averaged Σ.
-    let ring = match &last.coordinates {
-        GridCoordinates::Polar { r, r_edges, phi } if needs_every_snapshot(scene) => {
-            let mut times = Vec::with_capacity(snapshots.len());
-            let mut sigma = Vec::with_capacity(snapshots.len());
-            let mut j = Vec::with_capacity(snapshots.len());
-            for path in &snapshots[..snapshots.len() - 1] {
-                let s = GridSnapshot::read(path).map_err(user)?;
-                times.push(s.time);
-                sigma.push(azimuthal_average(phi.len(), &s.density));
-                j.push(ring_angular_momentum(r, &s.density, &s.velocity2));
-            }
-            times.push(last.time);
-            sigma.push(azimuthal_average(phi.len(), &last.density));
-            j.push(ring_angular_momentum(r, &last.density, &last.velocity2));
-            ring_analysis::analyse(
-                scene,
-                RingProfiles::Mesh {
-                    times: &times,
-                    edges: r_edges,
-                    sigma: &sigma,
-                    specific_angular_momentum: &j,
-                },
-            )
-        }
-        _ => None,
+    let ring = if needs_every_snapshot(scene) {
+        mesh_ring(scene, snapshots, &last)?
+    } else {
+        None
     };
 
     // A binary run's window-averaged profiles, from summary.json.
@@ -274,4 +231,63 @@ fn plot_grid(dir: &Path, scene: &Scene, snapshots: &[PathBuf]) -> Result<Vec<Pat
     .map_err(user)?;
     written.extend(superhump_figures(dir, scene)?);
     Ok(written)
+}
+
+/// The particle fields of the ring measurement, from SPH snapshots.
+fn particle_snapshots(paths: &[&PathBuf]) -> Result<Vec<RingSnapshot>, Failure> {
+    let mut snaps = Vec::with_capacity(paths.len());
+    for path in paths {
+        let s = ParticleSnapshot::read(path).map_err(user)?;
+        snaps.push(RingSnapshot {
+            time: s.time,
+            x: s.x,
+            y: s.y,
+            vx: s.vx,
+            vy: s.vy,
+            mass: s.mass,
+            // Snapshots hold no forces: the pair-torque figures are the run's alone.
+            ax: Vec::new(),
+            ay: Vec::new(),
+        });
+    }
+    Ok(snaps)
+}
+
+/// The ring measurement of particle snapshots, smoothed by the scene's h.
+fn particle_ring(scene: &Scene, snaps: &[RingSnapshot]) -> Option<RingAnalysis> {
+    let smoothing = scene.sph.as_ref().map_or(0.0, |s| s.h);
+    ring_analysis::analyse(scene, RingProfiles::Particles { snaps, smoothing })
+}
+
+/// The ring measurement from every grid snapshot's azimuthally averaged Σ (`last` is the
+/// last of `snapshots`, already read); `None` on a Cartesian mesh.
+fn mesh_ring(
+    scene: &Scene,
+    snapshots: &[PathBuf],
+    last: &GridSnapshot,
+) -> Result<Option<RingAnalysis>, Failure> {
+    let GridCoordinates::Polar { r, r_edges, phi } = &last.coordinates else {
+        return Ok(None);
+    };
+    let mut times = Vec::with_capacity(snapshots.len());
+    let mut sigma = Vec::with_capacity(snapshots.len());
+    let mut j = Vec::with_capacity(snapshots.len());
+    for path in &snapshots[..snapshots.len() - 1] {
+        let s = GridSnapshot::read(path).map_err(user)?;
+        times.push(s.time);
+        sigma.push(azimuthal_average(phi.len(), &s.density));
+        j.push(ring_angular_momentum(r, &s.density, &s.velocity2));
+    }
+    times.push(last.time);
+    sigma.push(azimuthal_average(phi.len(), &last.density));
+    j.push(ring_angular_momentum(r, &last.density, &last.velocity2));
+    Ok(ring_analysis::analyse(
+        scene,
+        RingProfiles::Mesh {
+            times: &times,
+            edges: r_edges,
+            sigma: &sigma,
+            specific_angular_momentum: &j,
+        },
+    ))
 }

@@ -95,6 +95,7 @@ pub enum RingProfiles<'a> {
 }
 
 /// One fit of ν to one family of profiles.
+#[derive(Clone)]
 pub struct ViscosityMeasurement {
     /// The least-squares ν_eff (NaN if the fit failed).
     pub nu: f64,
@@ -113,6 +114,7 @@ pub struct ViscosityMeasurement {
 }
 
 /// The measured and analytic profiles and the fitted viscosities.
+#[derive(Clone)]
 pub struct RingAnalysis {
     /// The viscosity the measurement is compared with: `ζ c h / 8` for the SPH linear term
     /// (Murray 1996, MNRAS 279, 402), the explicit ν of the grid solver, or a reference

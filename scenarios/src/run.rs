@@ -5,14 +5,53 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use roche_io::Format;
-use roche_scene::{Disk, NetcdfFormat, Scene};
+use roche_scene::{Disk, NetcdfFormat, Scene, Solver};
 
 use crate::Failure;
 pub use crate::run_loop::RunOutcome;
 
-/// `roche check`: validate and print the resolved scene.
-pub fn check_command(path: &Path, set: &[String]) -> Result<ExitCode, Failure> {
-    let scene = Scene::from_path(path, set).map_err(|e| Failure::User(e.to_string()))?;
+/// `roche check`: validate and print the resolved scene; a scene with both solver tables is
+/// checked (and printed) as each solver's, unless `solver` names one.
+pub fn check_command(
+    path: &Path,
+    set: &[String],
+    solver: Option<Solver>,
+) -> Result<ExitCode, Failure> {
+    let solvers = match solver {
+        Some(s) => vec![Some(s)],
+        None if held_solvers(path).len() == 2 => Solver::ALL.into_iter().map(Some).collect(),
+        None => vec![None],
+    };
+    let mut problems = Vec::new();
+    for solver in solvers {
+        match Scene::from_path_for(path, set, solver) {
+            Ok(scene) => {
+                if let Some(s) = solver {
+                    println!("# --solver {s}");
+                }
+                print_checked(&scene);
+            }
+            Err(e) => problems.push(e.to_string()),
+        }
+    }
+    if problems.is_empty() {
+        Ok(ExitCode::SUCCESS)
+    } else {
+        Err(Failure::User(problems.join("\n")))
+    }
+}
+
+/// The solver tables the scene file at `path` holds (none if it cannot be read: the error is
+/// reported when the scene is parsed).
+fn held_solvers(path: &Path) -> Vec<Solver> {
+    std::fs::read_to_string(path)
+        .ok()
+        .and_then(|text| Scene::solver_tables(&text, "").ok())
+        .unwrap_or_default()
+}
+
+/// The resolved scene, then how its viscosity is carried.
+fn print_checked(scene: &Scene) {
     print!("{}", scene.to_toml());
     let c2 = scene.eos.sound_speed.map_or(0.0, |c| c * c);
     let law = scene.kinematic_viscosity(1.0, c2);
@@ -34,17 +73,20 @@ pub fn check_command(path: &Path, set: &[String]) -> Result<ExitCode, Failure> {
         (None, _, Some(nu)) => println!("# shear viscosity nu = {nu:.6e}"),
         _ => {}
     }
-    Ok(ExitCode::SUCCESS)
 }
 
-/// `roche run`: read the scene, run it, print the headline figures.
+/// `roche run`: read the scene, run it, print the headline figures. A scene with both solver
+/// tables needs `solver`, and its default run directory is `<output dir>/<solver>` (where
+/// `roche compare` puts it).
 pub fn run_command(
     path: &Path,
     out: Option<&Path>,
     set: &[String],
     from: Option<&Path>,
+    solver: Option<Solver>,
 ) -> Result<RunOutcome, Failure> {
-    let mut scene = Scene::from_path(path, set).map_err(|e| Failure::User(e.to_string()))?;
+    let mut scene =
+        Scene::from_path_for(path, set, solver).map_err(|e| Failure::User(e.to_string()))?;
     if let Some(snapshot) = from {
         scene.disk = Disk::Snapshot {
             file: snapshot.display().to_string(),
@@ -53,7 +95,11 @@ pub fn run_command(
             .validate(&path.display().to_string())
             .map_err(|e| Failure::User(e.to_string()))?;
     }
-    let dir = out.map_or_else(|| PathBuf::from(scene.output_dir()), Path::to_path_buf);
+    let default_dir = match solver {
+        Some(s) if held_solvers(path).len() == 2 => Path::new(&scene.output_dir()).join(s.key()),
+        _ => PathBuf::from(scene.output_dir()),
+    };
+    let dir = out.map_or(default_dir, Path::to_path_buf);
     let outcome = run_scene(&scene, &path.display().to_string(), &dir, true)?;
     println!("run directory: {}", outcome.dir.display());
     for f in &outcome.summary.entries {

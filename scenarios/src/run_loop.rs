@@ -14,6 +14,7 @@ use roche_io::{AttrValue, Format, Series, Summary, snapshot_file_name};
 use roche_scene::{Gravity, Scene};
 
 use crate::Failure;
+use crate::ring_analysis::RingAnalysis;
 
 /// What a finished run leaves behind.
 pub struct RunOutcome {
@@ -24,6 +25,8 @@ pub struct RunOutcome {
     /// The typed figures of a binary disk, where the run measured one (what sweeps and
     /// plots read; `summary` holds them as named for `summary.json`).
     pub binary: Option<BinaryDiskFigures>,
+    /// The ring measurement of a ring test (what `roche compare` reads).
+    pub ring: Option<RingAnalysis>,
     /// The superhump figures of a binary run (what sweeps read).
     pub superhump: Option<SuperhumpFigures>,
 }

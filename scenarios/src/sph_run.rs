@@ -179,6 +179,7 @@ pub fn run_sph_scene(
         summary,
         binary,
         superhump,
+        ring,
     })
 }
 

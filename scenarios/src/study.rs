@@ -150,6 +150,7 @@ pub fn run_study(study: &Study, origin: &str, dir: &Path) -> Result<RunOutcome, 
         summary,
         binary: None,
         superhump: None,
+        ring: None,
     })
 }
 

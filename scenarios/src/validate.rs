@@ -1308,6 +1308,37 @@ const PROBLEMS: &[Problem] = &[
         ],
     },
     Problem {
+        name: "ring-spreading-compare",
+        about: "the seed's viscous ring on both solvers through roche compare: each against the analytic spreading and the two against each other; control: nu doubled in the SPH run alone",
+        kind: Kind::Runs(crate::compare_validation::ring_figures),
+        targets: &[
+            Target {
+                figure: "grid.nu_ratio",
+                pick: Pick::Value,
+                bound: Bound::Within(0.95, 1.05),
+                why: "the grid's explicit stress spreads the ring at the scene's nu (1.002 at dr = l/10; its fit's scatter 0.0014)",
+            },
+            Target {
+                figure: "sph.nu_ratio",
+                pick: Pick::Value,
+                bound: Bound::Within(0.95, 1.05),
+                why: "the particles' linear term with zeta = 8 nu / (c h) spreads it at the same nu (0.970 +- 0.011, as the seed's ring with zeta = 1)",
+            },
+            Target {
+                figure: "l1_between_solvers",
+                pick: Pick::Value,
+                bound: Bound::AtMost(0.035),
+                why: "the two solvers' profiles agree to 3.5% of the ring's mass at t_end: within the sum of their errors from the analytic ring (0.012 + 0.028)",
+            },
+            Target {
+                figure: "control.l1_between_solvers",
+                pick: Pick::Value,
+                bound: Bound::AtLeast(0.035),
+                why: "control: with nu doubled in the SPH run alone the profiles part by more than the agreement target allows",
+            },
+        ],
+    },
+    Problem {
         name: "heemskerk-1994",
         about: "an inviscid grid disk laid over the 3:1 resonance at q = 0.15 (Heemskerk 1994): eccentric in the m = 3 term of the tide alone, not in the whole tide; control: the tide's azimuthal mean",
         kind: Kind::Runs(crate::heemskerk_validation::figures),
@@ -1722,6 +1753,7 @@ pub fn validate_command(
                     summary,
                     binary: None,
                     superhump: None,
+                    ring: None,
                 }
             }
         };

@@ -93,9 +93,93 @@ pub fn smooth_profile(sigma: impl Fn(f64) -> f64, r: f64, width: f64, rule: &Gau
     rule.gaussian_average(r, width, |rp| if rp > 0.0 { rp * sigma(rp) } else { 0.0 }) / r
 }
 
+/// Gauss–Legendre nodes per panel of [`smoothed_binned_density`]; panels are at most half a
+/// smoothing width long, over which 4 nodes integrate the Gaussian to ~1e-9 of itself.
+const PANEL_NODES: usize = 4;
+
+/// A binned profile smoothed as [`smooth_profile`] smooths a continuous one: `Σ_w(r) = (1/r)
+/// ∫ r' Σ(r') g_w(r − r') dr'` at each radius in `radii`, with `Σ(r')` the step function
+/// that is `sigma[k]` on `[edges[k], edges[k + 1])` (a mesh's azimuthal average) and zero
+/// outside the bins. Each cell's part of the integral is taken exactly enough by
+/// Gauss–Legendre panels at most `width / 2` long, within ±8 w of `r`. The particles'
+/// [`smoothed_surface_density`] with the same `width` then measures the same thing on the
+/// same radii, so the two methods' profiles can be compared point by point with no bias from
+/// the smoothing. Units: those of `sigma`.
+///
+/// # Panics
+/// If `edges` is not one longer than `sigma` and ascending, or `width` is not positive.
+pub fn smoothed_binned_density(
+    edges: &[f64],
+    sigma: &[f64],
+    radii: &[f64],
+    width: f64,
+) -> Vec<f64> {
+    assert_eq!(edges.len(), sigma.len() + 1, "one more edge than bins");
+    assert!(edges.windows(2).all(|w| w[1] > w[0]), "edges must ascend");
+    assert!(width > 0.0, "smoothing width must be > 0");
+    let rule = crate::quadrature::GaussLegendre::new(PANEL_NODES);
+    let norm = 1.0 / (width * (2.0 * PI).sqrt());
+    radii
+        .iter()
+        .map(|&r| {
+            let (lo, hi) = (r - CUTOFF * width, r + CUTOFF * width);
+            let first = edges.partition_point(|&e| e <= lo).saturating_sub(1);
+            let mut sum = 0.0;
+            for (k, &value) in sigma.iter().enumerate().skip(first) {
+                let (a, b) = (edges[k].max(lo).max(0.0), edges[k + 1].min(hi));
+                if edges[k] >= hi {
+                    break;
+                }
+                if b <= a {
+                    continue;
+                }
+                let panels = ((b - a) / (0.5 * width)).ceil().max(1.0) as usize;
+                let step = (b - a) / panels as f64;
+                for p in 0..panels {
+                    let a_p = a + p as f64 * step;
+                    sum += value
+                        * rule.integrate(a_p, a_p + step, |rp| {
+                            rp * (-0.5 * ((r - rp) / width).powi(2)).exp()
+                        });
+                }
+            }
+            sum * norm / r
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A uniform binned profile smooths to itself away from its ends (to the ±8 w cut, 6e-16):
+    /// the kernel's weight of `r'` averages to `r` exactly. Binned values of a Gaussian ring
+    /// (each bin's value at its centre) smooth to the smoothed continuous ring to the
+    /// midpoint error of the bins, `Δ² |Σ_w''| / 24`: at most 5.5e-4 of the peak for the
+    /// seed's ring (l = 2.5 w, Δ = w/4; `Σ_w` a Gaussian of standard deviation
+    /// (l²/2 + w²)^½ and 0.87 of the peak), the bound's 6e-4.
+    #[test]
+    fn binned_profiles_smooth_like_continuous_ones() {
+        let w = 0.01;
+        let edges: Vec<f64> = (0..=400).map(|k| 0.4 + 0.0025 * k as f64).collect();
+        let ones = vec![1.0; 400];
+        let at = [0.6, 0.85, 1.1];
+        for s in smoothed_binned_density(&edges, &ones, &at, w) {
+            assert!((s - 1.0).abs() < 1e-12, "{s}");
+        }
+        let ring = |r: f64| (-((r - 0.85) / 0.025).powi(2)).exp();
+        let cells: Vec<f64> = edges
+            .windows(2)
+            .map(|e| ring(0.5 * (e[0] + e[1])))
+            .collect();
+        let rule = GaussHermite::new(10);
+        let radii: Vec<f64> = (0..50).map(|k| 0.75 + 0.004 * k as f64).collect();
+        let binned = smoothed_binned_density(&edges, &cells, &radii, w);
+        for (&r, &s) in radii.iter().zip(&binned) {
+            let exact = smooth_profile(ring, r, w, &rule);
+            assert!((s - exact).abs() < 6e-4, "r = {r}: {s} against {exact}");
+        }
+    }
 
     /// Particles laid in rings of equal spacing Δ = w: the smoothed estimate of a smooth
     /// profile equals the smoothed exact profile to the ripple level (~e^{-2π²} ≈ 3e-9) plus

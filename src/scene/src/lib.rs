@@ -40,6 +40,7 @@ mod grid;
 mod overrides;
 mod profile;
 mod schema;
+mod solver;
 mod validate;
 
 pub use error::{SceneError, SceneProblem};
@@ -52,4 +53,5 @@ pub use schema::{
     Diagnostics, Disk, Drift, Eos, EosKind, Gravity, Kernel, NetcdfFormat, Output, Run, Scene,
     Smoothing, SphConfig, Stream, Timestepping, Viscosity,
 };
+pub use solver::Solver;
 pub use validate::SPH_LINEAR_BULK;

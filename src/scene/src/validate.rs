@@ -6,18 +6,30 @@ use crate::error::{SceneError, SceneProblem};
 use crate::grid::{Boundary, CourantRule, DampingConfig, GridConfig, MeshConfig};
 use crate::overrides;
 use crate::schema::{Disk, EosKind, Gravity, Scene, SphConfig, Viscosity};
+use crate::solver::Solver;
 
 impl Scene {
-    /// Reads, overrides and validates the scene in `path`.
+    /// Reads, overrides and validates the scene in `path` (a scene with one solver table;
+    /// [`Scene::from_path_for`] picks one of two).
     ///
     /// `overrides` are `dotted.key=value` strings (the CLI's `--set`), applied before the
     /// document is typed so that they are validated like the file's own keys.
     pub fn from_path(path: &Path, overrides: &[String]) -> Result<Scene, SceneError> {
+        Scene::from_path_for(path, overrides, None)
+    }
+
+    /// Reads, overrides and validates the scene in `path` as the scene of `solver` (see
+    /// [`Scene::parse_for`]).
+    pub fn from_path_for(
+        path: &Path,
+        overrides: &[String],
+        solver: Option<Solver>,
+    ) -> Result<Scene, SceneError> {
         let file = path.display().to_string();
         let text = std::fs::read_to_string(path).map_err(|e| {
             SceneError::single(&file, "", "", &format!("cannot read the scene file: {e}"))
         })?;
-        let mut scene = Scene::parse(&text, &file, overrides)?;
+        let mut scene = Scene::parse_for(&text, &file, overrides, solver)?;
         // A snapshot named by a relative path lies beside the scene file.
         if let Disk::Snapshot { file: snapshot } = &mut scene.disk {
             let given = Path::new(snapshot.as_str());
@@ -30,34 +42,104 @@ impl Scene {
         Ok(scene)
     }
 
-    /// Parses, overrides and validates scene text; `file` names its origin in errors.
+    /// Parses, overrides and validates scene text with one solver table; `file` names its
+    /// origin in errors.
     pub fn parse(text: &str, file: &str, overrides: &[String]) -> Result<Scene, SceneError> {
-        let typed = if overrides.is_empty() {
+        Scene::parse_for(text, file, overrides, None)
+    }
+
+    /// The solver tables (`[grid]`, `[sph]`) that scene text holds, in [`Solver::ALL`]
+    /// order.
+    pub fn solver_tables(text: &str, file: &str) -> Result<Vec<Solver>, SceneError> {
+        let doc: toml::Table = text
+            .parse()
+            .map_err(|e: toml::de::Error| toml_error(file, &e.to_string()))?;
+        Ok(Solver::ALL
+            .into_iter()
+            .filter(|s| doc.contains_key(s.key()))
+            .collect())
+    }
+
+    /// Parses, overrides and validates scene text as the scene of `solver`.
+    ///
+    /// A scene that holds both `[grid]` and `[sph]` is read as the named solver's: the other
+    /// table is dropped after the overrides, and every problem is reported against
+    /// `FILE (--solver NAME)`, so a key that solver cannot honour is refused for it alone.
+    /// `None` takes a scene's only solver and is refused for a scene that holds both; a
+    /// solver whose table is absent is refused.
+    pub fn parse_for(
+        text: &str,
+        file: &str,
+        overrides: &[String],
+        solver: Option<Solver>,
+    ) -> Result<Scene, SceneError> {
+        let mut doc: toml::Table = text
+            .parse()
+            .map_err(|e: toml::de::Error| toml_error(file, &e.to_string()))?;
+        let set = overrides::apply(&mut doc, overrides, file)?;
+        let held: Vec<Solver> = Solver::ALL
+            .into_iter()
+            .filter(|s| doc.contains_key(s.key()))
+            .collect();
+        let tables = |held: &[Solver]| {
+            held.iter()
+                .map(|s| format!("[{s}]"))
+                .collect::<Vec<_>>()
+                .join(" and ")
+        };
+        let projected = match solver {
+            Some(s) if !held.contains(&s) => {
+                return Err(SceneError::single(
+                    file,
+                    "--solver",
+                    s.key(),
+                    &format!(
+                        "a solver whose table the scene holds (it holds {})",
+                        if held.is_empty() {
+                            "neither [grid] nor [sph]".to_owned()
+                        } else {
+                            tables(&held)
+                        }
+                    ),
+                ));
+            }
+            Some(s) if held.len() == 2 => {
+                doc.remove(s.other().key());
+                Some(format!("{file} (--solver {s})"))
+            }
+            None if held.len() == 2 => {
+                return Err(SceneError::single(
+                    file,
+                    "",
+                    "",
+                    "this scene holds [grid] and [sph]: name the solver of a run with \
+                     --solver grid or --solver sph (`roche compare` runs both)",
+                ));
+            }
+            _ => None,
+        };
+        let origin = projected.as_deref().unwrap_or(file);
+        let typed = if overrides.is_empty() && projected.is_none() {
             // Deserialising from the text keeps line and column in the error message.
             toml::from_str::<Scene>(text).map_err(|e| toml_error(file, &e.to_string()))?
         } else {
-            let mut doc: toml::Table = text
-                .parse()
-                .map_err(|e: toml::de::Error| toml_error(file, &e.to_string()))?;
-            let set = overrides::apply(&mut doc, overrides, file)?;
-            let scene: Scene =
-                toml::Value::Table(doc)
-                    .try_into()
-                    .map_err(|e: toml::de::Error| {
-                        toml_error(
-                            file,
-                            &format!("{} (after the --set overrides)", e.message()),
-                        )
-                    })?;
-            return scene.validate(file).map(|()| scene).map_err(|mut err| {
-                for p in &mut err.problems {
-                    p.from_command_line = set.contains(&p.key);
-                }
-                err
-            });
+            let after = if overrides.is_empty() {
+                ""
+            } else {
+                " (after the --set overrides)"
+            };
+            toml::Value::Table(doc)
+                .try_into()
+                .map_err(|e: toml::de::Error| {
+                    toml_error(origin, &format!("{}{after}", e.message()))
+                })?
         };
-        typed.validate(file)?;
-        Ok(typed)
+        typed.validate(origin).map(|()| typed).map_err(|mut err| {
+            for p in &mut err.problems {
+                p.from_command_line = set.contains(&p.key);
+            }
+            err
+        })
     }
 
     /// Checks every value against its valid range; lists all problems found.
@@ -1143,6 +1225,48 @@ h = 0.01
 t_end = 16.0
 snapshots = 8
 "#;
+
+    /// A scene with both solver tables is read as the named solver's; the problems of a key
+    /// one solver cannot honour are reported for that solver alone, against `FILE (--solver
+    /// NAME)`; a run that names no solver, or one whose table is absent, is refused.
+    #[test]
+    fn a_scene_with_both_tables_is_read_for_the_solver_named() {
+        let both = format!(
+            "{RING}[grid]\n[grid.mesh]\nkind = \"polar\"\nn_r = 40\nn_phi = 1\nr_in = 0.5\nr_out = 1.2\ninner = \"outflow\"\nouter = \"outflow\"\n"
+        );
+        assert_eq!(
+            Scene::solver_tables(&both, "b.toml").unwrap(),
+            vec![Solver::Grid, Solver::Sph]
+        );
+        let sph = Scene::parse_for(&both, "b.toml", &[], Some(Solver::Sph)).unwrap();
+        assert!(sph.sph.is_some() && sph.grid.is_none());
+        // The SPH linear term and a pressure-free gas are SPH's alone.
+        let e = Scene::parse_for(&both, "b.toml", &[], Some(Solver::Grid))
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("b.toml (--solver grid): "), "{e}");
+        assert!(
+            e.contains("`viscosity.kind`") && e.contains("`eos.pressure`"),
+            "{e}"
+        );
+        let e = Scene::parse(&both, "b.toml", &[]).unwrap_err().to_string();
+        assert!(e.contains("--solver grid or --solver sph"), "{e}");
+        // The overrides come first: they may fix what one solver refuses.
+        let set = [
+            "viscosity={kind = \"constant\", nu = 2.5e-4}".to_owned(),
+            "eos.pressure=true".to_owned(),
+        ];
+        let grid = Scene::parse_for(&both, "b.toml", &set, Some(Solver::Grid)).unwrap();
+        assert!(grid.grid.is_some() && grid.sph.is_none());
+        let e = Scene::parse_for(RING, "r.toml", &[], Some(Solver::Grid))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("`--solver` = grid is not valid") && e.contains("it holds [sph]"),
+            "{e}"
+        );
+        assert!(Scene::parse_for(RING, "r.toml", &[], Some(Solver::Sph)).is_ok());
+    }
 
     /// The SPH solver takes ν as `constant`, `power-law` or `alpha` (through a per-particle ζ),
     /// but only with the bulk part its linear term carries; the refusal names the key, the
