@@ -25,6 +25,7 @@ use roche_io::FigureValue;
 use roche_scene::{Scene, Solver};
 
 use crate::Failure;
+use crate::compare_plots::{GRID_COLOUR, SPH_COLOUR};
 use crate::ring_analysis::RingAnalysis;
 use crate::run::{RunOutcome, run_scene};
 
@@ -300,7 +301,7 @@ fn number(x: f64) -> serde_json::Value {
 }
 
 /// `compare.json` and the PNGs.
-fn write_comparison(c: &Comparison) -> Result<(), Failure> {
+fn write_comparison<'a>(c: &'a Comparison) -> Result<(), Failure> {
     let run = |r: &SolverRun| {
         let wall = r
             .outcome
@@ -357,6 +358,28 @@ fn write_comparison(c: &Comparison) -> Result<(), Failure> {
         });
         crate::compare_plots::ring(&c.dir.join("compare_ring.png"), &c.name, ring)
             .map_err(|e| Failure::User(e.to_string()))?;
+    }
+    let (g, s) = (&c.grid.outcome, &c.sph.outcome);
+    if g.binary.is_some() || g.superhump.is_some() || s.binary.is_some() || s.superhump.is_some() {
+        // The series are the runs' files; a run that wrote none is drawn without its mass.
+        let read = |o: &RunOutcome| roche_io::Series::read(&o.dir.join("series.nc")).ok();
+        let (gs, ss) = (read(g), read(s));
+        let run = |label, colour, o: &'a RunOutcome, series| crate::compare_plots::BinaryRun {
+            label,
+            colour,
+            disk: o.binary.as_ref(),
+            superhump: o.superhump.as_ref(),
+            series,
+        };
+        crate::compare_plots::binary(
+            &c.dir.join("compare_binary.png"),
+            &c.name,
+            &[
+                run("grid", GRID_COLOUR, g, gs.as_ref()),
+                run("SPH", SPH_COLOUR, s, ss.as_ref()),
+            ],
+        )
+        .map_err(|e| Failure::User(e.to_string()))?;
     }
     let path = c.dir.join("compare.json");
     let mut text = serde_json::to_string_pretty(&doc)

@@ -3,7 +3,8 @@
 use std::path::Path;
 
 use plotters::prelude::*;
-use roche_io::IoError;
+use roche_diagnostics::{BinaryDiskFigures, SuperhumpFigures};
+use roche_io::{IoError, Series};
 
 use crate::compare::RingAgreement;
 use crate::plots::{draw_legend, png};
@@ -166,4 +167,316 @@ pub fn ring(path: &Path, name: &str, ring: &RingAgreement) -> Result<(), IoError
         }
         draw_legend(&mut chart, SeriesLabelPosition::UpperLeft)
     })
+}
+
+/// One curve of a comparison panel.
+pub struct Curve {
+    /// Its legend entry.
+    pub label: String,
+    /// The solver's colour.
+    pub colour: RGBColor,
+    /// Dashed (the second quantity of a panel) or solid.
+    pub dashed: bool,
+    /// Its points (non-finite ones, and non-positive ones on a log axis, are left out).
+    pub points: Vec<(f64, f64)>,
+}
+
+/// One panel: `curves` on shared axes, y logarithmic where `log_y` (drawn as log10 y with
+/// powers of ten on the axis).
+pub struct Panel {
+    /// Its caption.
+    pub caption: String,
+    /// The x axis's label.
+    pub x_desc: &'static str,
+    /// The y axis's label.
+    pub y_desc: &'static str,
+    /// Whether y is logarithmic.
+    pub log_y: bool,
+    /// The lowest y shown (points below are drawn at it), where one is set.
+    pub y_floor: Option<f64>,
+    /// Where the legend goes.
+    pub legend: SeriesLabelPosition,
+    /// Its curves.
+    pub curves: Vec<Curve>,
+}
+
+/// Draws `panels` in a grid of `columns` into the PNG at `path`, under `title`.
+pub fn panels(path: &Path, title: &str, columns: usize, panels: &[Panel]) -> Result<(), IoError> {
+    let rows = panels.len().div_ceil(columns.max(1));
+    png(
+        path,
+        (760 * columns as u32, 420 * rows as u32 + 40),
+        |root| {
+            let root = root
+                .titled(title, ("sans-serif", 22))
+                .map_err(|e| e.to_string())?;
+            let areas = root.split_evenly((rows, columns));
+            for (panel, area) in panels.iter().zip(&areas) {
+                draw_panel(area, panel)?;
+            }
+            Ok(())
+        },
+    )
+}
+
+fn draw_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    panel: &Panel,
+) -> Result<(), String> {
+    let y = |v: f64| if panel.log_y { v.log10() } else { v };
+    let curves: Vec<(&Curve, Vec<(f64, f64)>)> = panel
+        .curves
+        .iter()
+        .map(|c| {
+            let points = c
+                .points
+                .iter()
+                .filter(|p| p.0.is_finite() && p.1.is_finite())
+                .map(|&(x, v)| (x, panel.y_floor.map_or(v, |f| v.max(f))))
+                .filter(|p| !panel.log_y || p.1 > 0.0)
+                .map(|(x, v)| (x, y(v)))
+                .collect();
+            (c, points)
+        })
+        .filter(|(_, p): &(&Curve, Vec<(f64, f64)>)| !p.is_empty())
+        .collect();
+    let all = || curves.iter().flat_map(|(_, p)| p.iter());
+    let (x_lo, x_hi) = all().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+        (a.min(p.0), b.max(p.0))
+    });
+    let (y_lo, y_hi) = all().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+        (a.min(p.1), b.max(p.1))
+    });
+    if x_lo.partial_cmp(&x_hi) != Some(std::cmp::Ordering::Less) {
+        return area
+            .draw(&Text::new(
+                format!("{}: nothing measured by both", panel.caption),
+                (20, 20),
+                ("sans-serif", 16),
+            ))
+            .map_err(|e| e.to_string());
+    }
+    let pad = 0.05 * (y_hi - y_lo).max(if panel.log_y { 0.5 } else { 1e-12 });
+    let mut chart = ChartBuilder::on(area)
+        .caption(&panel.caption, ("sans-serif", 17))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(75)
+        .build_cartesian_2d(x_lo..x_hi, (y_lo - pad)..(y_hi + pad))
+        .map_err(|e| e.to_string())?;
+    let log_y = panel.log_y;
+    chart
+        .configure_mesh()
+        .x_desc(panel.x_desc)
+        .y_desc(panel.y_desc)
+        .y_label_formatter(&|v: &f64| {
+            if log_y {
+                format!("{:.1e}", 10f64.powf(*v))
+            } else {
+                format!("{v:.3}")
+            }
+        })
+        .label_style(("sans-serif", 14))
+        .draw()
+        .map_err(|e| e.to_string())?;
+    for (curve, points) in curves {
+        let colour = curve.colour;
+        let dashed = curve.dashed;
+        let legend = move |(x, y): (i32, i32)| -> DynElement<'static, DB, (i32, i32)> {
+            if dashed {
+                PathElement::new(vec![(x, y), (x + 8, y)], colour.stroke_width(2)).into_dyn()
+            } else {
+                PathElement::new(vec![(x, y), (x + 24, y)], colour.stroke_width(2)).into_dyn()
+            }
+        };
+        if dashed {
+            chart
+                .draw_series(DashedLineSeries::new(points, 8, 5, colour.stroke_width(2)))
+                .map_err(|e| e.to_string())?
+                .label(&curve.label)
+                .legend(legend);
+        } else {
+            chart
+                .draw_series(LineSeries::new(points, colour.stroke_width(2)))
+                .map_err(|e| e.to_string())?
+                .label(&curve.label)
+                .legend(legend);
+        }
+    }
+    draw_legend(&mut chart, panel.legend.clone())
+}
+
+/// One solver's binary-disk figures, as the comparison draws them.
+pub struct BinaryRun<'a> {
+    /// `"grid"` or `"SPH"`.
+    pub label: &'static str,
+    /// Its colour.
+    pub colour: RGBColor,
+    /// The window-averaged binary-disk figures.
+    pub disk: Option<&'a BinaryDiskFigures>,
+    /// The superhump measurement.
+    pub superhump: Option<&'a SuperhumpFigures>,
+    /// The run's time series (time, mass on the mesh or in the particles).
+    pub series: Option<&'a Series>,
+}
+
+/// `compare_binary.png`: the two solvers' binary-disk figures on shared axes — e(t) (free
+/// mode and total), the free mode's longitude of periastron, the mass fraction beyond r₃₁ and
+/// the disk mass against time; the window-averaged A₂(r) and A₃(r), α_M(r) and α_R(r).
+pub fn binary(path: &Path, name: &str, runs: &[BinaryRun<'_>; 2]) -> Result<(), IoError> {
+    let time_curves = |pick: &dyn Fn(&SuperhumpFigures) -> Vec<(f64, f64)>, what: &str, dashed| {
+        runs.iter()
+            .filter_map(|r| {
+                r.superhump.map(|s| Curve {
+                    label: format!("{} {what}", r.label),
+                    colour: r.colour,
+                    dashed,
+                    points: pick(s),
+                })
+            })
+            .collect::<Vec<_>>()
+    };
+    let zip = |t: &[f64], v: &[f64]| t.iter().copied().zip(v.iter().copied()).collect();
+    let mut eccentricity = time_curves(&|s| zip(&s.times, &s.free_eccentricity), "free e", false);
+    eccentricity.extend(time_curves(&|s| zip(&s.times, &s.eccentricity), "e", true));
+    let longitude = time_curves(
+        &|s| zip(&s.times, &s.free_longitude),
+        "free-mode periastron",
+        false,
+    );
+    let beyond = time_curves(
+        &|s| {
+            s.times
+                .iter()
+                .zip(&s.resonance)
+                .map(|(&t, r)| (t, r.mass_fraction_beyond))
+                .collect()
+        },
+        "mass fraction beyond r31",
+        false,
+    );
+    let mass = runs
+        .iter()
+        .filter_map(|r| {
+            let s = r.series?;
+            let m0 = s.mass.iter().copied().find(|&m| m > 0.0)?;
+            Some(Curve {
+                label: format!("{} mass / first nonzero", r.label),
+                colour: r.colour,
+                dashed: false,
+                points: s
+                    .time
+                    .iter()
+                    .zip(&s.mass)
+                    .map(|(&t, &m)| (t, m / m0))
+                    .collect(),
+            })
+        })
+        .collect();
+    let profile_curves =
+        |pick: &dyn Fn(&BinaryDiskFigures) -> Option<&[f64]>, what: &str, dashed| {
+            runs.iter()
+                .filter_map(|r| {
+                    let d = r.disk?;
+                    Some(Curve {
+                        label: format!("{} {what}", r.label),
+                        colour: r.colour,
+                        dashed,
+                        points: zip(&d.radius, pick(d)?),
+                    })
+                })
+                .collect::<Vec<_>>()
+        };
+    let mut modes = profile_curves(
+        &|d| d.mode_amplitude.get(2).map(Vec::as_slice),
+        "A_2",
+        false,
+    );
+    modes.extend(profile_curves(
+        &|d| d.mode_amplitude.get(3).map(Vec::as_slice),
+        "A_3",
+        true,
+    ));
+    let mut alpha = profile_curves(&|d| Some(&d.alpha.alpha_mass_flux), "alpha_M", false);
+    alpha.extend(profile_curves(
+        &|d| Some(&d.alpha.alpha_reynolds),
+        "alpha_R",
+        true,
+    ));
+    // α is the measurement's over its annulus; beyond, where Σ falls to the floor, it diverges.
+    let annulus = runs
+        .iter()
+        .filter_map(|r| r.disk.map(|d| d.annulus))
+        .fold([f64::INFINITY, f64::NEG_INFINITY], |[a, b], [c, d]| {
+            [a.min(c), b.max(d)]
+        });
+    for curve in &mut alpha {
+        curve
+            .points
+            .retain(|p| (annulus[0]..=annulus[1]).contains(&p.0));
+    }
+    let t_desc = "t (one orbit = 2 pi)";
+    panels(
+        path,
+        &format!("{name}: grid (blue) and SPH (orange)"),
+        2,
+        &[
+            Panel {
+                caption: "eccentricity: free mode (solid), whole disk (dashed)".into(),
+                x_desc: t_desc,
+                y_desc: "e",
+                log_y: true,
+                y_floor: Some(1e-4),
+                legend: SeriesLabelPosition::LowerRight,
+                curves: eccentricity,
+            },
+            Panel {
+                caption: "free mode's longitude of periastron (inertial, unwrapped)".into(),
+                x_desc: t_desc,
+                y_desc: "radians",
+                log_y: false,
+                y_floor: None,
+                legend: SeriesLabelPosition::UpperRight,
+                curves: longitude,
+            },
+            Panel {
+                caption: "mass fraction beyond r31".into(),
+                x_desc: t_desc,
+                y_desc: "fraction",
+                log_y: false,
+                y_floor: None,
+                legend: SeriesLabelPosition::UpperRight,
+                curves: beyond,
+            },
+            Panel {
+                caption: "disk mass".into(),
+                x_desc: t_desc,
+                y_desc: "M / M(first)",
+                log_y: false,
+                y_floor: None,
+                legend: SeriesLabelPosition::UpperRight,
+                curves: mass,
+            },
+            Panel {
+                caption: "window-averaged A_2(r) (solid), A_3(r) (dashed)".into(),
+                x_desc: "r",
+                y_desc: "A_m",
+                log_y: true,
+                y_floor: Some(1e-4),
+                legend: SeriesLabelPosition::LowerRight,
+                curves: modes,
+            },
+            Panel {
+                caption:
+                    "window-averaged alpha_M(r) (solid), alpha_R(r) (dashed), over the annulus"
+                        .into(),
+                x_desc: "r",
+                y_desc: "alpha",
+                log_y: false,
+                y_floor: None,
+                legend: SeriesLabelPosition::UpperRight,
+                curves: alpha,
+            },
+        ],
+    )
 }

@@ -98,3 +98,49 @@ fn a_scene_with_both_tables_runs_under_each_solver() {
         "{text}"
     );
 }
+
+/// A binary scene compares the binary-disk and superhump figures both runs measure, and draws
+/// them side by side (a small form of `superhump-compare.toml`: the pass is in the files, not
+/// the physics, at 16 × 32 cells and 400 particles over two thirds of an orbit).
+#[test]
+fn a_binary_comparison_writes_the_shared_figures_and_their_plot() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = workspace_root().join("scenarios/superhump-compare.toml");
+    let out = dir.path().join("cmp");
+    let args = [
+        "compare",
+        scene.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--set",
+        "run.t_end=4.0",
+        "--set",
+        "grid.mesh.n_r=16",
+        "--set",
+        "grid.mesh.n_phi=32",
+        "--set",
+        "sph.particles=400",
+        "--set",
+        "sph.rings=10",
+    ];
+    let run = roche(dir.path(), &args);
+    assert!(run.status.success(), "{}", stderr(&run));
+    assert!(out.join("compare_binary.png").is_file());
+    let doc: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("compare.json")).unwrap()).unwrap();
+    let names: Vec<&str> = doc["figures"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["name"].as_str().unwrap())
+        .collect();
+    for name in [
+        "resonance_radius_31",
+        "alpha_reynolds",
+        "mode_amplitude_m3_at_resonance_31",
+        "mass_fraction_beyond_resonance_31",
+    ] {
+        assert!(names.contains(&name), "{name} not compared: {names:?}");
+    }
+    assert!(doc.get("ring").is_none());
+}
