@@ -280,7 +280,14 @@ impl Physics {
             Viscosity::Monaghan { zeta, beta, eta } => {
                 ViscosityForm::Monaghan(Monaghan { zeta, beta, eta })
             }
-            Viscosity::None {} => ViscosityForm::None,
+            Viscosity::None {} => match sph.shock_capturing {
+                Some(s) => ViscosityForm::Monaghan(Monaghan {
+                    zeta: s.zeta,
+                    beta: s.beta,
+                    eta: s.eta,
+                }),
+                None => ViscosityForm::None,
+            },
             Viscosity::Constant { .. } | Viscosity::PowerLaw { .. } | Viscosity::Alpha { .. } => {
                 let c2 = sound_speed * sound_speed;
                 let nu1 = scene

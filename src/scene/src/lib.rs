@@ -51,7 +51,7 @@ pub use grid::{
 pub use profile::{SteadyAccretionState, eccentric_orbit_velocity, viscous_drift};
 pub use schema::{
     Diagnostics, Disk, Drift, Eos, EosKind, Gravity, Kernel, NetcdfFormat, Output, Run, Scene,
-    Smoothing, SphConfig, Stream, Timestepping, Viscosity,
+    ShockCapturing, Smoothing, SphConfig, Stream, Timestepping, Viscosity,
 };
 pub use solver::Solver;
 pub use validate::SPH_LINEAR_BULK;

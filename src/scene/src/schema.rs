@@ -489,6 +489,11 @@ pub struct SphConfig {
     /// `global` (default) or `block` time steps.
     #[serde(default)]
     pub timestepping: Timestepping,
+    /// The SPH solver's shock capturing for an inviscid scene (`viscosity.kind = "none"`):
+    /// what the grid's Riemann solver is to the grid, a property of the method and not of the
+    /// shared physics (default none: no dissipation at all).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shock_capturing: Option<ShockCapturing>,
     /// Particles closer than this to the primary (the origin) are removed and counted as
     /// accreted (> 0, length; default none).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -498,6 +503,23 @@ pub struct SphConfig {
     /// primary's Roche lobe are always removed as lost.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub outer_radius: Option<f64>,
+}
+
+/// The SPH solver's shock capturing (`[sph.shock_capturing]`): Monaghan's (1992) artificial
+/// viscosity with the compressive switch on, `Π_ab = (β μ² − ζ c̄ μ)/ρ̄` for approaching pairs
+/// only, the SPH counterpart of the grid's upwind fluxes for a scene with no physical viscosity.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShockCapturing {
+    /// Linear coefficient `ζ` (Monaghan's α; default 1).
+    #[serde(default = "one")]
+    pub zeta: f64,
+    /// Quadratic coefficient `β` (default 2).
+    #[serde(default = "two")]
+    pub beta: f64,
+    /// Softening `η` of μ_ab in units of h (default 0.1).
+    #[serde(default = "eta_default")]
+    pub eta: f64,
 }
 
 /// Run length (`[run]`).

@@ -735,6 +735,19 @@ impl Scene {
                 &format!("a finite length >= sph.h = {}", sph.h),
             );
         }
+        if let Some(s) = sph.shock_capturing {
+            c.require(
+                self.viscosity == Viscosity::None {},
+                "sph.shock_capturing",
+                "[sph.shock_capturing]",
+                "absent unless viscosity.kind = \"none\": the SPH solver carries one pair term, \
+                 a physical viscosity's or the shock capturing",
+            );
+            let key = |k: &str| format!("sph.shock_capturing.{k}");
+            c.within(&key("zeta"), s.zeta, 0.0, true, 1e3, "in [0, 1000]");
+            c.within(&key("beta"), s.beta, 0.0, true, 1e3, "in [0, 1000]");
+            c.within(&key("eta"), s.eta, 0.0, false, 1.0, "in (0, 1]");
+        }
         c.within("sph.courant", sph.courant, 0.0, false, 1.0, "in (0, 1]");
         c.within(
             "sph.force_factor",
@@ -1225,6 +1238,30 @@ h = 0.01
 t_end = 16.0
 snapshots = 8
 "#;
+
+    /// The SPH solver's shock capturing is for an inviscid scene: with a physical viscosity it
+    /// is refused (one pair term), and its coefficients are range-checked.
+    #[test]
+    fn shock_capturing_needs_an_inviscid_scene() {
+        let capture = ["sph.shock_capturing={zeta = 1.0, beta = 2.0}".to_owned()];
+        let e = Scene::parse(RING, "r.toml", &capture)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("`sph.shock_capturing`") && e.contains("viscosity.kind = \"none\""),
+            "{e}"
+        );
+        let inviscid = [capture[0].clone(), "viscosity={kind = \"none\"}".to_owned()];
+        let scene = Scene::parse(RING, "r.toml", &inviscid).unwrap();
+        let s = scene.sph.unwrap().shock_capturing.unwrap();
+        assert_eq!((s.zeta, s.beta, s.eta), (1.0, 2.0, 0.1));
+        let bad = [
+            "sph.shock_capturing={beta = -1.0}".to_owned(),
+            "viscosity={kind = \"none\"}".to_owned(),
+        ];
+        let e = Scene::parse(RING, "r.toml", &bad).unwrap_err().to_string();
+        assert!(e.contains("`sph.shock_capturing.beta` = -1"), "{e}");
+    }
 
     /// A scene with both solver tables is read as the named solver's; the problems of a key
     /// one solver cannot honour are reported for that solver alone, against `FILE (--solver
