@@ -100,12 +100,12 @@ fn a_scene_with_both_tables_runs_under_each_solver() {
 }
 
 /// A binary scene compares the binary-disk and superhump figures both runs measure, and draws
-/// them side by side (a small form of `superhump-compare.toml`: the pass is in the files, not
+/// them side by side (a small form of `contrast-q010-viscous.toml`: the pass is in the files, not
 /// the physics, at 16 × 32 cells and 400 particles over two thirds of an orbit).
 #[test]
 fn a_binary_comparison_writes_the_shared_figures_and_their_plot() {
     let dir = tempfile::tempdir().unwrap();
-    let scene = workspace_root().join("scenarios/superhump-compare.toml");
+    let scene = workspace_root().join("scenarios/contrast-q010-viscous.toml");
     let out = dir.path().join("cmp");
     let args = [
         "compare",
