@@ -222,7 +222,8 @@ pub(crate) fn run_figures(
 }
 
 /// Creates the run directory and removes a previous run's files from it (only the kinds of
-/// file a run writes), so that every file present belongs to this run.
+/// file a run writes, and the hidden temporary files an interrupted atomic write leaves,
+/// `.<stem>.tmp-<pid>-<n>.<ext>`), so that every file present belongs to this run.
 pub(crate) fn prepare_dir(dir: &Path) -> Result<(), Failure> {
     std::fs::create_dir_all(dir).map_err(|e| {
         Failure::User(format!(
@@ -240,7 +241,8 @@ pub(crate) fn prepare_dir(dir: &Path) -> Result<(), Failure> {
         let name = entry.file_name().to_string_lossy().into_owned();
         let ours = (name.starts_with("snap-") && name.ends_with(".nc"))
             || name.ends_with(".png")
-            || ["series.nc", "summary.json", "scene.toml"].contains(&name.as_str());
+            || ["series.nc", "summary.json", "scene.toml"].contains(&name.as_str())
+            || (name.starts_with('.') && name.contains(".tmp-"));
         if ours {
             std::fs::remove_file(entry.path()).map_err(|e| {
                 Failure::User(format!(
@@ -251,4 +253,26 @@ pub(crate) fn prepare_dir(dir: &Path) -> Result<(), Failure> {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A killed run's hidden temporary files go with its other files; a file the run does not
+    /// write stays.
+    #[test]
+    fn preparing_a_run_directory_clears_a_killed_runs_temporary_files() {
+        let dir = tempfile::tempdir().unwrap();
+        for name in [".snap-0003.tmp-4242-7.nc", "snap-0001.nc", "notes.txt"] {
+            std::fs::write(dir.path().join(name), b"x").unwrap();
+        }
+        prepare_dir(dir.path()).unwrap();
+        let left: Vec<String> = std::fs::read_dir(dir.path())
+            .unwrap()
+            .flatten()
+            .map(|e| e.file_name().to_string_lossy().into_owned())
+            .collect();
+        assert_eq!(left, vec!["notes.txt".to_owned()]);
+    }
 }

@@ -844,6 +844,27 @@ impl Scene {
                 "in (0, 0.5] with grid.courant_rule = \"largest\"",
             ),
         }
+        if grid.integrator == crate::grid::Integrator::Rk1
+            && grid.reconstruction == crate::grid::Reconstruction::Plm
+        {
+            // Forward Euler on the limited linear reconstruction is TVD only while the Courant
+            // number, summed over the two directions, is at most 1/(1 + ψ_max/2) = 1/2 for a
+            // limiter bounded by ψ_max = 2 (Harten 1983, J. Comput. Phys. 49, 357, Lemma 2.2).
+            let limit = match grid.courant_rule {
+                CourantRule::Sum => 0.5,
+                CourantRule::Largest => 0.25,
+            };
+            c.require(
+                grid.courant <= limit,
+                "grid.courant",
+                &grid.courant.to_string(),
+                &format!(
+                    "at most {limit} with grid.integrator = \"rk1\" and reconstruction = \"plm\" \
+                     (forward Euler on the limited linear reconstruction is stable, TVD, only to \
+                     a summed Courant number of 1/2; rk2 allows the full range)"
+                ),
+            );
+        }
         c.positive("grid.density_floor", grid.density_floor);
         c.positive("grid.pressure_floor", grid.pressure_floor);
         let polar = matches!(grid.mesh, MeshConfig::Polar { .. });
@@ -1145,7 +1166,11 @@ impl Checker {
             v.is_finite() && v > 0.0,
             key,
             &v.to_string(),
-            "a number > 0",
+            if v.is_finite() {
+                "a number > 0"
+            } else {
+                "a finite number > 0"
+            },
         );
     }
 
@@ -1159,7 +1184,10 @@ impl Checker {
             v.is_finite() && above && v <= hi,
             key,
             &v.to_string(),
-            &format!("a number {range}"),
+            &format!(
+                "a {}number {range}",
+                if v.is_finite() { "" } else { "finite " }
+            ),
         );
     }
 
@@ -1238,6 +1266,48 @@ h = 0.01
 t_end = 16.0
 snapshots = 8
 "#;
+
+    /// A value that is not finite is called so; forward Euler on the limited linear
+    /// reconstruction is refused above its stable Courant number, and rk2 is not.
+    #[test]
+    fn infinities_and_an_unstable_integrator_are_named() {
+        let e = Scene::parse(RING, "r.toml", &["sph.h=inf".to_owned()])
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("`sph.h` = inf") && e.contains("a finite number > 0"),
+            "{e}"
+        );
+        let sod = include_str!("../../../scenarios/sod.toml");
+        let set = |v: &[&str]| v.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        let e = Scene::parse(
+            sod,
+            "sod.toml",
+            &set(&["grid.integrator=rk1", "grid.courant=1.0"]),
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("`grid.courant` = 1") && e.contains("at most 0.5"),
+            "{e}"
+        );
+        assert!(
+            Scene::parse(
+                sod,
+                "sod.toml",
+                &set(&["grid.integrator=rk1", "grid.courant=0.5"])
+            )
+            .is_ok()
+        );
+        assert!(
+            Scene::parse(
+                sod,
+                "sod.toml",
+                &set(&["grid.integrator=rk2", "grid.courant=1.0"])
+            )
+            .is_ok()
+        );
+    }
 
     /// The SPH solver's shock capturing is for an inviscid scene: with a physical viscosity it
     /// is refused (one pair term), and its coefficients are range-checked.
