@@ -2,19 +2,22 @@
 //!
 //! A scene that holds `[grid]` and `[sph]` is read as each solver's scene
 //! ([`Scene::from_path_for`]); both are validated before either runs, and a key one solver
-//! cannot honour is refused for that solver by name. The two runs share the cores (SPH, the
-//! costlier, gets the larger half, each at least one thread) and run at once, into `DIR/grid`
-//! and `DIR/sph`, the directories `roche run --solver` writes. Each solver's results do not
-//! depend on its thread count, so neither does the comparison.
+//! cannot honour is refused for that solver by name. The two runs share the current pool
+//! (`rayon::join`: each takes the threads the other leaves idle) and go into `DIR/grid` and
+//! `DIR/sph`, the directories `roche run --solver` writes. Each solver's results do not
+//! depend on the thread count, so neither does the comparison. A failed run does not stop the
+//! other; both failures are reported.
 //!
-//! The figures are compared by name: every scalar figure both summaries hold (each solver's
-//! own measurement of the same quantity, by the same code in `roche-diagnostics`), with the
-//! difference SPH − grid and, where the figure has a known answer, that answer. A ring scene
-//! (a Gaussian ring about a point mass) also compares the two Σ(r) profiles point by point:
-//! the mesh's cells smoothed by the particles' kernel width h
+//! The figures are compared by name: every scalar figure both summaries hold under one name,
+//! which for the ring, binary-disk and superhump figures is each solver's measurement by the
+//! same code in `roche-diagnostics`, with the difference SPH − grid and, where the figure has
+//! a known answer, that answer. The run's bookkeeping (threads, steps, times) and the
+//! conservation figures, which each solver normalises its own way, are left out
+//! ([`NOT_COMPARED`]). A ring scene (a Gaussian ring about a point mass) also compares the two
+//! Σ(r) profiles point by point: the mesh's cells smoothed by the particles' kernel width h
 //! (`roche_diagnostics::smoothed_profile::smoothed_binned_density`) on the particles' radii,
-//! so the two are the same quantity, and their L1 distance as a fraction of the ring's mass.
-//! `compare.json` holds all of it; `compare_ring.png` draws the profiles.
+//! where both estimate the same smoothed profile, and their L1 distance as a fraction of the
+//! ring's mass. `compare.json` holds all of it; `compare_ring.png` draws the profiles.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -33,11 +36,22 @@ use crate::run::{RunOutcome, run_scene};
 pub struct SolverRun {
     /// The solver.
     pub solver: Solver,
-    /// The worker threads it ran on.
-    pub threads: usize,
     /// Its run directory, summary and typed figures.
     pub outcome: RunOutcome,
 }
+
+/// Figures both summaries hold that are not compared: the run's bookkeeping, and the
+/// conservation figures, which each solver normalises its own way (the grid's angular
+/// momentum by `∫ Σ r |v_φ| dA`, the particles' by `|L(0)|`; mass through open edges).
+pub const NOT_COMPARED: [&str; 7] = [
+    "threads",
+    "steps",
+    "wall_seconds",
+    "setup_seconds",
+    "mass_rel_drift",
+    "angular_momentum_rel_drift",
+    "linear_momentum_drift",
+];
 
 /// One figure both runs measured.
 pub struct FigurePair {
@@ -66,16 +80,20 @@ impl FigurePair {
 pub struct RingAgreement {
     /// The particles' ring measurement.
     pub sph: RingAnalysis,
+    /// The grid run's ν (its analytic ring's).
+    pub grid_nu: f64,
     /// The smoothing width both profiles carry (the particles' h).
     pub width: f64,
     /// The grid's Σ(r) smoothed by `width` on the particles' radii, per snapshot.
     pub grid_smoothed: Vec<Vec<f64>>,
-    /// `∫ |Σ_SPH − Σ_grid| 2π r dr / M(0)` per snapshot (both smoothed by `width`), on the
-    /// particles' radii.
+    /// `∫ |Σ_SPH − Σ_grid| 2π r dr / M₀` per snapshot (both smoothed by `width`), on the
+    /// particles' radii; `M₀` the particles' smoothed profile's mass at the first snapshot.
     pub l1_between: Vec<f64>,
-    /// The same distance of the grid's smoothed profile from the analytic ring smoothed
-    /// alike: the grid's error in the measure the particles' `l1_predicted` uses.
+    /// The same distance of the grid's smoothed profile from the analytic ring with the grid
+    /// run's ν, smoothed alike.
     pub l1_grid_analytic: Vec<f64>,
+    /// The same distance of the particles' profile from the analytic ring with their ν.
+    pub l1_sph_analytic: Vec<f64>,
 }
 
 /// Both runs of a scene and what they share.
@@ -84,14 +102,16 @@ pub struct Comparison {
     pub name: String,
     /// The comparison's directory.
     pub dir: PathBuf,
+    /// The threads the two runs shared.
+    pub threads: usize,
     /// The grid run.
     pub grid: SolverRun,
     /// The SPH run.
     pub sph: SolverRun,
     /// Every scalar figure both summaries hold, in the grid summary's order.
     pub figures: Vec<FigurePair>,
-    /// A ring scene's profile agreement.
-    pub ring: Option<RingAgreement>,
+    /// A ring scene's profile agreement, or why there is none.
+    pub ring: Result<RingAgreement, String>,
 }
 
 impl Comparison {
@@ -108,7 +128,6 @@ fn known_answer(name: &str) -> Option<(f64, &'static str)> {
             1.0,
             "the analytic ring with the scene's nu (Lynden-Bell & Pringle 1974, MNRAS 168, 603)",
         )),
-        "mass_rel_drift" => Some((0.0, "mass conservation")),
         _ => None,
     }
 }
@@ -151,61 +170,85 @@ pub fn both_scenes(
     }
 }
 
-/// Runs `grid` and `sph` at once into `dir/grid` and `dir/sph`, sharing the current pool's
-/// thread count, and compares them.
-pub fn compare_scenes(
-    grid: Scene,
-    sph: Scene,
-    origin: &str,
-    dir: &Path,
-) -> Result<Comparison, Failure> {
-    let threads = rayon::current_num_threads();
-    let grid_threads = (threads / 2).max(1);
-    let sph_threads = (threads - threads / 2).max(1);
+/// The files of a comparison directory a comparison writes (beside the runs' directories).
+fn clear_comparison(dir: &Path) -> Result<(), Failure> {
     std::fs::create_dir_all(dir).map_err(|e| {
         Failure::User(format!(
             "{}: cannot create the comparison directory: {e}",
             dir.display()
         ))
     })?;
-    let run = |scene: &Scene, solver: Solver, n: usize| -> Result<RunOutcome, Failure> {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
-            .build()
-            .map_err(|e| Failure::User(format!("cannot start the worker threads: {e}")))?;
+    for name in ["compare.json", "compare_ring.png", "compare_binary.png"] {
+        let path = dir.join(name);
+        if path.is_file() {
+            std::fs::remove_file(&path).map_err(|e| {
+                Failure::User(format!("cannot remove the old {}: {e}", path.display()))
+            })?;
+        }
+    }
+    Ok(())
+}
+
+/// Runs `grid` and `sph` into `dir/grid` and `dir/sph`, side by side in the current pool, and
+/// compares them.
+pub fn compare_scenes(
+    grid: Scene,
+    sph: Scene,
+    origin: &str,
+    dir: &Path,
+) -> Result<Comparison, Failure> {
+    clear_comparison(dir)?;
+    let run = |scene: &Scene, solver: Solver| -> Result<RunOutcome, Failure> {
         let origin = format!("{origin} (--solver {solver})");
-        pool.install(|| run_scene(scene, &origin, &dir.join(solver.key()), false))
-            .map_err(|e| match e {
+        let run = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            run_scene(scene, &origin, &dir.join(solver.key()), false)
+        }));
+        match run {
+            Ok(outcome) => outcome.map_err(|e| match e {
                 Failure::User(m) => Failure::User(format!("the {solver} run: {m}")),
                 Failure::Numerical(m) => Failure::Numerical(format!("the {solver} run: {m}")),
-            })
+            }),
+            Err(panic) => {
+                let why = panic
+                    .downcast_ref::<String>()
+                    .map(String::as_str)
+                    .or_else(|| panic.downcast_ref::<&str>().copied())
+                    .unwrap_or("no message");
+                Err(Failure::Numerical(format!(
+                    "the {solver} run panicked: {why}"
+                )))
+            }
+        }
     };
-    let (grid_outcome, sph_outcome) = std::thread::scope(|s| {
-        let grid_run = s.spawn(|| run(&grid, Solver::Grid, grid_threads));
-        let sph_outcome = run(&sph, Solver::Sph, sph_threads);
-        let grid_outcome = grid_run
-            .join()
-            .unwrap_or_else(|_| Err(Failure::Numerical("the grid run panicked".into())));
-        (grid_outcome, sph_outcome)
-    });
-    let (grid_outcome, sph_outcome) = (grid_outcome?, sph_outcome?);
+    let (grid_outcome, sph_outcome) =
+        rayon::join(|| run(&grid, Solver::Grid), || run(&sph, Solver::Sph));
+    let (grid_outcome, sph_outcome) = match (grid_outcome, sph_outcome) {
+        (Ok(g), Ok(s)) => (g, s),
+        (Err(e), Ok(_)) | (Ok(_), Err(e)) => return Err(e),
+        (Err(g), Err(s)) => {
+            let both = format!("{g}\n{s}");
+            return Err(match (g, s) {
+                (Failure::User(_), Failure::User(_)) => Failure::User(both),
+                _ => Failure::Numerical(both),
+            });
+        }
+    };
     let figures = paired_figures(&grid_outcome, &sph_outcome);
     let width = sph.sph.as_ref().map_or(0.0, |s| s.h);
     let ring = match (&grid_outcome.ring, &sph_outcome.ring) {
         (Some(g), Some(p)) => ring_agreement(g, p, width),
-        _ => None,
+        _ => Err("not a ring test in both runs".to_owned()),
     };
     let comparison = Comparison {
         name: grid.name.clone(),
         dir: dir.to_path_buf(),
+        threads: rayon::current_num_threads(),
         grid: SolverRun {
             solver: Solver::Grid,
-            threads: grid_threads,
             outcome: grid_outcome,
         },
         sph: SolverRun {
             solver: Solver::Sph,
-            threads: sph_threads,
             outcome: sph_outcome,
         },
         figures,
@@ -225,12 +268,17 @@ fn paired_figures(grid: &RunOutcome, sph: &RunOutcome) -> Vec<FigurePair> {
     grid.summary
         .entries
         .iter()
+        .filter(|g| !NOT_COMPARED.contains(&g.name.as_str()))
         .filter_map(|g| {
             let s = sph.summary.get(&g.name)?;
             Some(FigurePair {
                 name: g.name.clone(),
                 units: g.units.clone(),
-                description: g.description.clone(),
+                description: if g.description == s.description {
+                    g.description.clone()
+                } else {
+                    format!("grid: {}; SPH: {}", g.description, s.description)
+                },
                 grid: scalar(&g.value)?,
                 sph: scalar(&s.value)?,
                 expected: known_answer(&g.name),
@@ -239,17 +287,27 @@ fn paired_figures(grid: &RunOutcome, sph: &RunOutcome) -> Vec<FigurePair> {
         .collect()
 }
 
-/// The two ring measurements compared point by point on the particles' radii; `None` when
-/// their snapshots are not at the same times.
-fn ring_agreement(grid: &RingAnalysis, sph: &RingAnalysis, width: f64) -> Option<RingAgreement> {
+/// The two ring measurements compared point by point on the particles' radii, or why they
+/// cannot be (snapshots at different times, no smoothing width).
+fn ring_agreement(
+    grid: &RingAnalysis,
+    sph: &RingAnalysis,
+    width: f64,
+) -> Result<RingAgreement, String> {
     let same_times = grid.times.len() == sph.times.len()
         && grid
             .times
             .iter()
             .zip(&sph.times)
             .all(|(a, b)| (a - b).abs() <= 1e-9 * a.abs().max(1.0));
-    if !same_times || width <= 0.0 {
-        return None;
+    if !same_times {
+        return Err(format!(
+            "the runs' snapshots are at different times (grid {:?}, SPH {:?})",
+            grid.times, sph.times
+        ));
+    }
+    if width <= 0.0 {
+        return Err(format!("the particles' smoothing width is {width}"));
     }
     let centres = sph.bins.centres();
     let edges = sph.bins.edges();
@@ -259,11 +317,13 @@ fn ring_agreement(grid: &RingAnalysis, sph: &RingAnalysis, width: f64) -> Option
         .map(|sigma| smoothed_binned_density(grid.bins.edges(), sigma, &centres, width))
         .collect();
     let area = |k: usize| std::f64::consts::PI * (edges[k + 1].powi(2) - edges[k].powi(2));
-    let mass0: f64 = grid_smoothed[0]
+    let mass0: f64 = sph.measured[0]
         .iter()
         .enumerate()
         .map(|(k, s)| s * area(k))
         .sum();
+    let analytic =
+        |nu: f64, t: f64| -> Vec<f64> { centres.iter().map(|&r| sph.analytic(r, nu, t)).collect() };
     let l1_between = sph
         .measured
         .iter()
@@ -274,20 +334,22 @@ fn ring_agreement(grid: &RingAnalysis, sph: &RingAnalysis, width: f64) -> Option
         .times
         .iter()
         .zip(&grid_smoothed)
-        .map(|(&t, g)| {
-            let exact: Vec<f64> = centres
-                .iter()
-                .map(|&r| sph.analytic(r, sph.nu_predicted, t))
-                .collect();
-            l1_error(edges, g, &exact, mass0)
-        })
+        .map(|(&t, g)| l1_error(edges, g, &analytic(grid.nu_predicted, t), mass0))
         .collect();
-    Some(RingAgreement {
+    let l1_sph_analytic = sph
+        .times
+        .iter()
+        .zip(&sph.measured)
+        .map(|(&t, p)| l1_error(edges, p, &analytic(sph.nu_predicted, t), mass0))
+        .collect();
+    Ok(RingAgreement {
         sph: sph.clone(),
+        grid_nu: grid.nu_predicted,
         width,
         grid_smoothed,
         l1_between,
         l1_grid_analytic,
+        l1_sph_analytic,
     })
 }
 
@@ -303,19 +365,21 @@ fn number(x: f64) -> serde_json::Value {
 /// `compare.json` and the PNGs.
 fn write_comparison<'a>(c: &'a Comparison) -> Result<(), Failure> {
     let run = |r: &SolverRun| {
-        let wall = r
-            .outcome
-            .summary
-            .get("wall_seconds")
-            .and_then(|f| match f.value {
-                FigureValue::Number(x) => Some(x),
-                _ => None,
-            })
-            .unwrap_or(f64::NAN);
+        let value = |name: &str| {
+            r.outcome
+                .summary
+                .get(name)
+                .and_then(|f| match f.value {
+                    FigureValue::Number(x) => Some(x),
+                    FigureValue::Integer(n) => Some(n as f64),
+                    _ => None,
+                })
+                .unwrap_or(f64::NAN)
+        };
         serde_json::json!({
             "dir": r.outcome.dir.display().to_string(),
-            "threads": r.threads,
-            "wall_seconds": number(wall),
+            "steps": number(value("steps")),
+            "wall_seconds": number(value("wall_seconds")),
         })
     };
     let figures: Vec<serde_json::Value> = c
@@ -339,25 +403,30 @@ fn write_comparison<'a>(c: &'a Comparison) -> Result<(), Failure> {
         .collect();
     let mut doc = serde_json::json!({
         "scene": c.name,
+        "threads": c.threads,
+        "not_compared": NOT_COMPARED,
         "grid": run(&c.grid),
         "sph": run(&c.sph),
         "figures": figures,
     });
-    if let Some(ring) = &c.ring {
-        let numbers = |v: &[f64]| v.iter().map(|&x| number(x)).collect::<Vec<_>>();
-        doc["ring"] = serde_json::json!({
-            "times": ring.sph.times,
-            "smoothing_width": ring.width,
-            "l1_between_solvers": numbers(&ring.l1_between),
-            "l1_grid_analytic": numbers(&ring.l1_grid_analytic),
-            "l1_sph_analytic": numbers(&ring.sph.position.l1_predicted),
-            "about": "L1 distances as fractions of the ring's mass, every profile smoothed by \
-                      the particles' h and taken on the particles' radii: between the two \
-                      solvers' Sigma(r), and each solver's from the analytic ring with the \
-                      scene's nu",
-        });
-        crate::compare_plots::ring(&c.dir.join("compare_ring.png"), &c.name, ring)
-            .map_err(|e| Failure::User(e.to_string()))?;
+    match &c.ring {
+        Err(why) => doc["ring"] = serde_json::json!({ "none": why }),
+        Ok(ring) => {
+            let numbers = |v: &[f64]| v.iter().map(|&x| number(x)).collect::<Vec<_>>();
+            doc["ring"] = serde_json::json!({
+                "times": ring.sph.times,
+                "smoothing_width": ring.width,
+                "l1_between_solvers": numbers(&ring.l1_between),
+                "l1_grid_analytic": numbers(&ring.l1_grid_analytic),
+                "l1_sph_analytic": numbers(&ring.l1_sph_analytic),
+                "about": "L1 distances as fractions of the ring's mass, every profile smoothed by \
+                          the particles' h and taken on the particles' radii: between the two \
+                          solvers' Sigma(r), and each solver's from the analytic ring with the \
+                          scene's nu",
+            });
+            crate::compare_plots::ring(&c.dir.join("compare_ring.png"), &c.name, ring)
+                .map_err(|e| Failure::User(e.to_string()))?;
+        }
     }
     let (g, s) = (&c.grid.outcome, &c.sph.outcome);
     if g.binary.is_some() || g.superhump.is_some() || s.binary.is_some() || s.superhump.is_some() {
@@ -390,15 +459,14 @@ fn write_comparison<'a>(c: &'a Comparison) -> Result<(), Failure> {
 
 /// The comparison on the terminal: the runs, then every shared figure.
 fn print_comparison(c: &Comparison) {
-    println!("comparison directory: {}", c.dir.display());
+    println!(
+        "comparison directory: {} ({} thread{} shared)",
+        c.dir.display(),
+        c.threads,
+        if c.threads == 1 { "" } else { "s" }
+    );
     for r in [&c.grid, &c.sph] {
-        println!(
-            "  {:<4} {} ({} thread{})",
-            r.solver.key(),
-            r.outcome.dir.display(),
-            r.threads,
-            if r.threads == 1 { "" } else { "s" }
-        );
+        println!("  {:<4} {}", r.solver.key(), r.outcome.dir.display());
     }
     println!(
         "  {:<34} {:>13} {:>13} {:>13} {:>10}",
@@ -416,7 +484,7 @@ fn print_comparison(c: &Comparison) {
             f.units
         );
     }
-    if let Some(ring) = &c.ring {
+    if let Ok(ring) = &c.ring {
         println!(
             "  ring: L1(sph, grid) per snapshot, both smoothed by h = {}: {}",
             ring.width,

@@ -72,7 +72,7 @@ pub fn ring(path: &Path, name: &str, ring: &RingAgreement) -> Result<(), IoError
             let analytic: Vec<(f64, f64)> = (0..=400)
                 .map(|i| {
                     let r = lo + (hi - lo) * i as f64 / 400.0;
-                    (r, ring.sph.analytic(r, ring.sph.nu_predicted, t))
+                    (r, ring.sph.analytic(r, ring.grid_nu, t))
                 })
                 .collect();
             let analytic = chart
@@ -80,7 +80,10 @@ pub fn ring(path: &Path, name: &str, ring: &RingAgreement) -> Result<(), IoError
                 .map_err(|e| e.to_string())?;
             if k == 0 {
                 analytic
-                    .label("analytic, the scene's nu (smoothed by h)")
+                    .label(format!(
+                        "analytic, nu = {:.3e} (smoothed by h)",
+                        ring.grid_nu
+                    ))
                     .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
             }
             let grid = chart
@@ -115,11 +118,7 @@ pub fn ring(path: &Path, name: &str, ring: &RingAgreement) -> Result<(), IoError
 
         let curves: [(&str, &[f64], RGBColor); 3] = [
             ("grid vs analytic", &ring.l1_grid_analytic, GRID_COLOUR),
-            (
-                "SPH vs analytic",
-                &ring.sph.position.l1_predicted,
-                SPH_COLOUR,
-            ),
+            ("SPH vs analytic", &ring.l1_sph_analytic, SPH_COLOUR),
             ("SPH vs grid", &ring.l1_between, BLACK),
         ];
         let top = curves
@@ -250,7 +249,7 @@ fn draw_panel<DB: DrawingBackend>(
     if x_lo.partial_cmp(&x_hi) != Some(std::cmp::Ordering::Less) {
         return area
             .draw(&Text::new(
-                format!("{}: nothing measured by both", panel.caption),
+                format!("{}: not measured", panel.caption),
                 (20, 20),
                 ("sans-serif", 16),
             ))

@@ -2,9 +2,9 @@
 //! each against the analytic spreading (Lynden-Bell & Pringle 1974, MNRAS 168, 603) and the
 //! two against each other, point by point (both profiles smoothed by the particles' h).
 //!
-//! The control doubles ν in the SPH run alone (`viscosity.nu = 5e-4`), the grid run
-//! unchanged: the two solvers then solve different problems, and their profiles must part by
-//! more than the agreement target allows.
+//! The control raises ν by a fifth in the SPH run alone (`viscosity.nu = 3e-4`), the grid
+//! run unchanged: the two solvers then solve problems 20 % apart, and their fitted ν and their
+//! profiles must part by more than the agreement targets allow.
 
 use std::path::Path;
 
@@ -17,8 +17,8 @@ use crate::compare::{Comparison, both_scenes, compare_scenes};
 /// The scene.
 const SCENE: &str = include_str!("../ring-spreading-compare.toml");
 
-/// The control's change to the SPH run: ν doubled.
-const CONTROL_SPH: &str = "viscosity.nu=5e-4";
+/// The control's change to the SPH run: ν × 1.2.
+const CONTROL_SPH: &str = "viscosity.nu=3e-4";
 
 /// The `--quick` form: half the run (t ≤ 0.6, three snapshots after the first), as
 /// `ring-spreading`'s.
@@ -45,25 +45,36 @@ fn compare(quick: bool, dir: &Path, sph_set: &[&str]) -> Result<Comparison, Fail
 pub fn ring_figures(quick: bool, dir: &Path) -> Result<Summary, Failure> {
     let mut out = Summary::new();
     let c = compare(quick, &dir.join("compare"), &[])?;
-    for name in ["nu_ratio", "guiding.nu_ratio"] {
+    for (name, fit) in [
+        ("nu_ratio", "fitted to Sigma(r)"),
+        ("guiding.nu_ratio", "fitted to the guiding-centre profile"),
+    ] {
         if let Some(f) = c.figure(name) {
             out.push(
                 format!("grid.{name}"),
                 f.grid,
                 "1",
-                "the grid's fitted nu over the scene's",
+                format!("the grid's nu {fit}, over the scene's"),
             );
             out.push(
                 format!("sph.{name}"),
                 f.sph,
                 "1",
-                "the particles' fitted nu over the scene's",
+                format!("the particles' nu {fit}, over the scene's"),
             );
         }
     }
+    let ratio = |c: &Comparison| c.figure("nu_measured").map_or(f64::NAN, |f| f.sph / f.grid);
+    out.push(
+        "sph_nu_over_grid_nu",
+        ratio(&c),
+        "1",
+        "the particles' fitted nu over the grid's (Sigma(r) fits)",
+    );
     let last = |c: &Comparison, pick: fn(&crate::compare::RingAgreement) -> &[f64]| {
         c.ring
             .as_ref()
+            .ok()
             .and_then(|r| pick(r).last().copied())
             .unwrap_or(f64::NAN)
     };
@@ -81,16 +92,22 @@ pub fn ring_figures(quick: bool, dir: &Path) -> Result<Summary, Failure> {
     );
     out.push(
         "sph.l1_analytic",
-        last(&c, |r| &r.sph.position.l1_predicted),
+        last(&c, |r| &r.l1_sph_analytic),
         "1",
         "the particles' L1 distance from the analytic ring at t_end",
     );
     let control = compare(quick, &dir.join("control"), &[CONTROL_SPH])?;
     out.push(
+        "control.sph_nu_over_grid_nu",
+        ratio(&control),
+        "1",
+        "the fitted nu's ratio with nu raised by a fifth in the SPH run alone",
+    );
+    out.push(
         "control.l1_between_solvers",
         last(&control, |r| &r.l1_between),
         "1",
-        "the same with nu doubled in the SPH run alone",
+        "the profiles' distance with nu raised by a fifth in the SPH run alone",
     );
     Ok(out)
 }

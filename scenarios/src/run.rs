@@ -73,6 +73,13 @@ fn print_checked(scene: &Scene) {
         (None, _, Some(nu)) => println!("# shear viscosity nu = {nu:.6e}"),
         _ => {}
     }
+    if let Some(s) = scene.sph.as_ref().and_then(|s| s.shock_capturing) {
+        println!(
+            "# SPH shock capturing: Monaghan's term for approaching pairs, zeta = {}, beta = {}, \
+             eta = {} (its shear viscosity in a disk is not zero: see the README)",
+            s.zeta, s.beta, s.eta
+        );
+    }
 }
 
 /// `roche run`: read the scene, run it, print the headline figures. A scene with both solver

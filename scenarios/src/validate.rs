@@ -1309,7 +1309,7 @@ const PROBLEMS: &[Problem] = &[
     },
     Problem {
         name: "ring-spreading-compare",
-        about: "the seed's viscous ring on both solvers through roche compare: each against the analytic spreading and the two against each other; control: nu doubled in the SPH run alone",
+        about: "the seed's viscous ring on both solvers through roche compare: each against the analytic spreading and the two against each other; control: nu raised by a fifth in the SPH run alone",
         kind: Kind::Runs(crate::compare_validation::ring_figures),
         targets: &[
             Target {
@@ -1325,16 +1325,28 @@ const PROBLEMS: &[Problem] = &[
                 why: "the particles' linear term with zeta = 8 nu / (c h) spreads it at the same nu (0.970 +- 0.011, as the seed's ring with zeta = 1)",
             },
             Target {
+                figure: "sph_nu_over_grid_nu",
+                pick: Pick::Value,
+                bound: Bound::Within(0.95, 1.05),
+                why: "the two solvers' fitted nu agree within 5% (0.968; quick 0.988)",
+            },
+            Target {
+                figure: "control.sph_nu_over_grid_nu",
+                pick: Pick::Value,
+                bound: Bound::Outside(0.95, 1.05),
+                why: "control: with nu raised by a fifth in the SPH run alone the fitted nu part by more than that (1.15; quick 1.18)",
+            },
+            Target {
                 figure: "l1_between_solvers",
                 pick: Pick::Value,
                 bound: Bound::AtMost(0.035),
-                why: "the two solvers' profiles agree to 3.5% of the ring's mass at t_end: within the sum of their errors from the analytic ring (0.012 + 0.028)",
+                why: "the two solvers' profiles (both smoothed by h) agree to 3.5% of the ring's mass at t_end: the particles' own distance from the analytic ring (0.028, the larger of the two; the grid's 0.012) with a quarter's margin",
             },
             Target {
                 figure: "control.l1_between_solvers",
                 pick: Pick::Value,
                 bound: Bound::AtLeast(0.035),
-                why: "control: with nu doubled in the SPH run alone the profiles part by more than the agreement target allows",
+                why: "control: with nu raised by a fifth in the SPH run alone the profiles part by more than that (0.042; quick 0.059)",
             },
         ],
     },

@@ -142,5 +142,5 @@ fn a_binary_comparison_writes_the_shared_figures_and_their_plot() {
     ] {
         assert!(names.contains(&name), "{name} not compared: {names:?}");
     }
-    assert!(doc.get("ring").is_none());
+    assert_eq!(doc["ring"]["none"], "not a ring test in both runs");
 }

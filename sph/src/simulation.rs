@@ -1158,3 +1158,47 @@ fn kick(vx: &mut [f64], vy: &mut [f64], ax: &[f64], ay: &[f64], dt: f64) {
             *vy += dt * ay;
         });
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const RING: &str = r#"
+name = "t"
+[gravity]
+kind = "point-mass"
+[disk]
+profile = "gaussian-ring"
+sigma0 = 1.0
+r0 = 0.85
+width = 0.025
+[eos]
+sound_speed = 0.02
+[viscosity]
+kind = "none"
+[sph]
+particles = 400
+rings = 4
+h = 0.01
+[run]
+t_end = 1.0
+snapshots = 1
+"#;
+
+    /// An inviscid scene's `sph.shock_capturing` is Monaghan's switched term with the scene's
+    /// coefficients; without it the scene has no dissipation at all.
+    #[test]
+    fn shock_capturing_is_monaghans_term() {
+        let set = ["sph.shock_capturing={zeta = 0.7, beta = 1.5, eta = 0.2}".to_owned()];
+        let scene = Scene::parse(RING, "t.toml", &set).unwrap();
+        match Physics::from_scene(&scene).unwrap().viscosity {
+            ViscosityForm::Monaghan(m) => assert_eq!((m.zeta, m.beta, m.eta), (0.7, 1.5, 0.2)),
+            other => panic!("{other:?}"),
+        }
+        let scene = Scene::parse(RING, "t.toml", &[]).unwrap();
+        assert!(matches!(
+            Physics::from_scene(&scene).unwrap().viscosity,
+            ViscosityForm::None
+        ));
+    }
+}

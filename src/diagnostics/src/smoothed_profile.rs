@@ -117,6 +117,7 @@ pub fn smoothed_binned_density(
     assert_eq!(edges.len(), sigma.len() + 1, "one more edge than bins");
     assert!(edges.windows(2).all(|w| w[1] > w[0]), "edges must ascend");
     assert!(width > 0.0, "smoothing width must be > 0");
+    assert!(radii.iter().all(|&r| r > 0.0), "radii must be > 0");
     let rule = crate::quadrature::GaussLegendre::new(PANEL_NODES);
     let norm = 1.0 / (width * (2.0 * PI).sqrt());
     radii
@@ -133,7 +134,7 @@ pub fn smoothed_binned_density(
                 if b <= a {
                     continue;
                 }
-                let panels = ((b - a) / (0.5 * width)).ceil().max(1.0) as usize;
+                let panels = ((b - a) / (0.5 * width)).ceil() as usize;
                 let step = (b - a) / panels as f64;
                 for p in 0..panels {
                     let a_p = a + p as f64 * step;
@@ -151,6 +152,40 @@ pub fn smoothed_binned_density(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Cells wider than the kernel (3 w, six panels each) with unequal values, at radii by the
+    /// first edge (part of the kernel beyond the mesh) and across cell boundaries: the panels
+    /// against composite Simpson with 20,000 intervals per cell (the reference is converged to
+    /// 1e-12), to 1e-9 of the values.
+    #[test]
+    fn wide_cells_and_the_mesh_edge_are_integrated_exactly_enough() {
+        let w = 0.01;
+        let edges = [0.1, 0.13, 0.16, 0.19];
+        let sigma = [1.0, 3.0, 0.5];
+        let simpson = |r: f64| {
+            let mut total = 0.0;
+            for (k, &s) in sigma.iter().enumerate() {
+                let (a, b) = (edges[k], edges[k + 1]);
+                let n = 20_000;
+                let h = (b - a) / n as f64;
+                let f = |rp: f64| rp * (-0.5 * ((r - rp) / w).powi(2)).exp();
+                let mut sum = f(a) + f(b);
+                for i in 1..n {
+                    sum += f(a + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 };
+                }
+                total += s * sum * h / 3.0;
+            }
+            total / (w * (2.0 * PI).sqrt() * r)
+        };
+        let radii = [0.1005, 0.105, 0.13, 0.1444, 0.16, 0.1899, 0.2];
+        for (&r, &s) in radii
+            .iter()
+            .zip(&smoothed_binned_density(&edges, &sigma, &radii, w))
+        {
+            let exact = simpson(r);
+            assert!((s - exact).abs() < 1e-9, "r = {r}: {s} against {exact}");
+        }
+    }
 
     /// A uniform binned profile smooths to itself away from its ends (to the ±8 w cut, 6e-16):
     /// the kernel's weight of `r'` averages to `r` exactly. Binned values of a Gaussian ring

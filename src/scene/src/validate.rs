@@ -66,27 +66,20 @@ impl Scene {
     /// table is dropped after the overrides, and every problem is reported against
     /// `FILE (--solver NAME)`, so a key that solver cannot honour is refused for it alone.
     /// `None` takes a scene's only solver and is refused for a scene that holds both; a
-    /// solver whose table is absent is refused.
+    /// solver whose table is absent is refused, and so is an override that would add a solver
+    /// table the file does not hold.
     pub fn parse_for(
         text: &str,
         file: &str,
         overrides: &[String],
         solver: Option<Solver>,
     ) -> Result<Scene, SceneError> {
-        let mut doc: toml::Table = text
-            .parse()
-            .map_err(|e: toml::de::Error| toml_error(file, &e.to_string()))?;
-        let set = overrides::apply(&mut doc, overrides, file)?;
-        let held: Vec<Solver> = Solver::ALL
-            .into_iter()
-            .filter(|s| doc.contains_key(s.key()))
-            .collect();
-        let tables = |held: &[Solver]| {
-            held.iter()
-                .map(|s| format!("[{s}]"))
-                .collect::<Vec<_>>()
-                .join(" and ")
-        };
+        let held = Scene::solver_tables(text, file)?;
+        let tables = held
+            .iter()
+            .map(|s| format!("[{s}]"))
+            .collect::<Vec<_>>()
+            .join(" and ");
         let projected = match solver {
             Some(s) if !held.contains(&s) => {
                 return Err(SceneError::single(
@@ -96,17 +89,14 @@ impl Scene {
                     &format!(
                         "a solver whose table the scene holds (it holds {})",
                         if held.is_empty() {
-                            "neither [grid] nor [sph]".to_owned()
+                            "neither [grid] nor [sph]"
                         } else {
-                            tables(&held)
+                            &tables
                         }
                     ),
                 ));
             }
-            Some(s) if held.len() == 2 => {
-                doc.remove(s.other().key());
-                Some(format!("{file} (--solver {s})"))
-            }
+            Some(s) if held.len() == 2 => Some(s),
             None if held.len() == 2 => {
                 return Err(SceneError::single(
                     file,
@@ -118,23 +108,54 @@ impl Scene {
             }
             _ => None,
         };
-        let origin = projected.as_deref().unwrap_or(file);
-        let typed = if overrides.is_empty() && projected.is_none() {
+        let origin = match projected {
+            Some(s) => format!("{file} (--solver {s})"),
+            None => file.to_owned(),
+        };
+        let mut set = Vec::new();
+        let mut typed = if overrides.is_empty() {
             // Deserialising from the text keeps line and column in the error message.
             toml::from_str::<Scene>(text).map_err(|e| toml_error(file, &e.to_string()))?
         } else {
-            let after = if overrides.is_empty() {
-                ""
-            } else {
-                " (after the --set overrides)"
-            };
+            let mut doc: toml::Table = text
+                .parse()
+                .map_err(|e: toml::de::Error| toml_error(file, &e.to_string()))?;
+            set = overrides::apply(&mut doc, overrides, file)?;
+            if let Some(added) = Solver::ALL
+                .into_iter()
+                .find(|s| doc.contains_key(s.key()) && !held.contains(s))
+            {
+                let key = set
+                    .iter()
+                    .find(|k| k.split('.').next() == Some(added.key()))
+                    .map_or(added.key(), String::as_str);
+                return Err(SceneError {
+                    file: file.to_owned(),
+                    problems: vec![SceneProblem {
+                        key: key.to_owned(),
+                        value: String::new(),
+                        valid: format!(
+                            "a key of a table the scene holds ({tables}): the scene has no [{added}]"
+                        ),
+                        from_command_line: true,
+                    }],
+                });
+            }
             toml::Value::Table(doc)
                 .try_into()
                 .map_err(|e: toml::de::Error| {
-                    toml_error(origin, &format!("{}{after}", e.message()))
+                    toml_error(
+                        file,
+                        &format!("{} (after the --set overrides)", e.message()),
+                    )
                 })?
         };
-        typed.validate(origin).map(|()| typed).map_err(|mut err| {
+        match projected {
+            Some(Solver::Grid) => typed.sph = None,
+            Some(Solver::Sph) => typed.grid = None,
+            None => {}
+        }
+        typed.validate(&origin).map(|()| typed).map_err(|mut err| {
             for p in &mut err.problems {
                 p.from_command_line = set.contains(&p.key);
             }
@@ -196,7 +217,8 @@ impl Scene {
                 false,
                 "grid",
                 "",
-                "one solver per scene: remove [sph] or [grid]",
+                "one solver per run: a scene file may hold both [sph] and [grid], and is then \
+                 read for one of them (--solver)",
             ),
             (Some(sph), None) => self.check_sph(sph, &mut c),
             (None, Some(grid)) => self.check_grid(grid, &mut c),
@@ -686,9 +708,7 @@ impl Scene {
                 c.within("viscosity.eta", eta, 0.0, false, 1.0, "in (0, 1]");
             }
             Viscosity::Monaghan { zeta, beta, eta } => {
-                c.within("viscosity.zeta", zeta, 0.0, true, 1e3, "in [0, 1000]");
-                c.within("viscosity.beta", beta, 0.0, true, 1e3, "in [0, 1000]");
-                c.within("viscosity.eta", eta, 0.0, false, 1.0, "in (0, 1]");
+                c.monaghan("viscosity", zeta, beta, eta);
             }
             Viscosity::Constant { nu, bulk } => {
                 c.positive("viscosity.nu", nu);
@@ -743,10 +763,7 @@ impl Scene {
                 "absent unless viscosity.kind = \"none\": the SPH solver carries one pair term, \
                  a physical viscosity's or the shock capturing",
             );
-            let key = |k: &str| format!("sph.shock_capturing.{k}");
-            c.within(&key("zeta"), s.zeta, 0.0, true, 1e3, "in [0, 1000]");
-            c.within(&key("beta"), s.beta, 0.0, true, 1e3, "in [0, 1000]");
-            c.within(&key("eta"), s.eta, 0.0, false, 1.0, "in (0, 1]");
+            c.monaghan("sph.shock_capturing", s.zeta, s.beta, s.eta);
         }
         c.within("sph.courant", sph.courant, 0.0, false, 1.0, "in (0, 1]");
         c.within(
@@ -1174,6 +1191,14 @@ impl Checker {
         );
     }
 
+    /// The coefficients of Monaghan's term under `section`: ζ and β in [0, 1000], η in (0, 1].
+    fn monaghan(&mut self, section: &str, zeta: f64, beta: f64, eta: f64) {
+        let key = |k: &str| format!("{section}.{k}");
+        self.within(&key("zeta"), zeta, 0.0, true, 1e3, "in [0, 1000]");
+        self.within(&key("beta"), beta, 0.0, true, 1e3, "in [0, 1000]");
+        self.within(&key("eta"), eta, 0.0, false, 1.0, "in (0, 1]");
+    }
+
     fn finite(&mut self, key: &str, v: f64) {
         self.require(v.is_finite(), key, &v.to_string(), "a finite number");
     }
@@ -1373,6 +1398,20 @@ snapshots = 8
             "{e}"
         );
         assert!(Scene::parse_for(RING, "r.toml", &[], Some(Solver::Sph)).is_ok());
+        // An override cannot add a solver the file does not hold.
+        let e = Scene::parse(RING, "r.toml", &["grid.courant=0.3".to_owned()])
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("`grid.courant` (set on the command line)") && e.contains("no [grid]"),
+            "{e}"
+        );
+        // Without overrides a two-table scene keeps line and column in a syntax error.
+        let broken = format!("{both}[run.extra\n");
+        let e = Scene::parse_for(&broken, "b.toml", &[], Some(Solver::Sph))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("line"), "{e}");
     }
 
     /// The SPH solver takes ν as `constant`, `power-law` or `alpha` (through a per-particle ζ),
