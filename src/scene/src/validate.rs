@@ -150,9 +150,27 @@ impl Scene {
                     )
                 })?
         };
+        // Each solver realises the L1 stream its own way: a scene with both tables gives both
+        // realisations, and each solver's run drops the other's keys (the shared ones, and
+        // stream.sound_speed, which SPH cannot honour, stay).
         match projected {
-            Some(Solver::Grid) => typed.sph = None,
-            Some(Solver::Sph) => typed.grid = None,
+            Some(Solver::Grid) => {
+                typed.sph = None;
+                if let Some(s) = &mut typed.stream {
+                    s.mdot = None;
+                    s.particle_mass = None;
+                    s.particles = None;
+                    s.spread = None;
+                    s.offset = None;
+                }
+            }
+            Some(Solver::Sph) => {
+                typed.grid = None;
+                if let Some(s) = &mut typed.stream {
+                    s.density = None;
+                    s.width_degrees = None;
+                }
+            }
             None => {}
         }
         typed.validate(&origin).map(|()| typed).map_err(|mut err| {
@@ -1356,6 +1374,68 @@ snapshots = 8
         ];
         let e = Scene::parse(RING, "r.toml", &bad).unwrap_err().to_string();
         assert!(e.contains("`sph.shock_capturing.beta` = -1"), "{e}");
+    }
+
+    /// A binary scene with both tables gives the stream in both solvers' terms; each run keeps
+    /// its own (and the shared speed), and a one-table scene still refuses the other's.
+    #[test]
+    fn each_solver_keeps_its_own_stream_keys() {
+        let both = r#"
+name = "s"
+[gravity]
+kind = "binary"
+q = 1.0
+[disk]
+profile = "power-law"
+sigma0 = 1e-6
+r_in = 0.05
+r_out = 0.1
+index = 0.0
+[eos]
+sound_speed = 0.05
+[viscosity]
+kind = "none"
+[stream]
+speed = 0.05
+density = 1.0
+width_degrees = 10.0
+mdot = 1e-5
+particles = 1000
+[sph]
+particles = 100
+rings = 2
+h = 0.01
+[grid.mesh]
+kind = "polar"
+n_r = 16
+n_phi = 32
+r_in = 0.05
+r_out = 0.45
+inner = "outflow"
+outer = "outflow"
+[run]
+t_end = 1.0
+snapshots = 1
+"#;
+        let grid = Scene::parse_for(both, "s.toml", &[], Some(Solver::Grid)).unwrap();
+        let s = grid.stream.unwrap();
+        assert_eq!(
+            (s.density, s.width_degrees, s.mdot, s.particles),
+            (Some(1.0), Some(10.0), None, None)
+        );
+        let sph = Scene::parse_for(both, "s.toml", &[], Some(Solver::Sph)).unwrap();
+        let s = sph.stream.unwrap();
+        assert_eq!(
+            (s.density, s.width_degrees, s.mdot, s.particles),
+            (None, None, Some(1e-5), Some(1000))
+        );
+        assert_eq!(s.speed, 0.05);
+        let cut = both.find("[grid.mesh]").unwrap()..both.find("[run]").unwrap();
+        let sph_only = format!("{}{}", &both[..cut.start], &both[cut.end..]);
+        let e = Scene::parse(&sph_only, "s.toml", &[])
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("`stream.density` = 1 is not valid"), "{e}");
     }
 
     /// A scene with both solver tables is read as the named solver's; the problems of a key
