@@ -5,6 +5,7 @@
 //! and, on a numerical failure, a series written up to the failure and the name of the last
 //! good snapshot.
 
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -106,6 +107,9 @@ pub(crate) fn run_loop<S: Stepper>(
     snapshot(sim, 0)?;
 
     let bar = progress_bar(progress, t_end);
+    let mut log = progress
+        .then(|| ProgressLog::start(out.dir, t_end))
+        .flatten();
     let started = Instant::now();
     let mut last_draw = Instant::now();
     let mut next_sample = 1;
@@ -142,6 +146,9 @@ pub(crate) fn run_loop<S: Stepper>(
                     next_sample += 1;
                 }
             }
+            if let (Some(log), Ok(dt)) = (&mut log, &step) {
+                log.report(sim.time(), sim.steps(), *dt, started);
+            }
             if last_draw.elapsed() > Duration::from_millis(200) {
                 last_draw = Instant::now();
                 let rate = sim.steps() as f64 / started.elapsed().as_secs_f64();
@@ -162,6 +169,45 @@ pub(crate) fn run_loop<S: Stepper>(
     }
     bar.finish_and_clear();
     Ok(started.elapsed().as_secs_f64())
+}
+
+/// Progress for a run nobody watches (standard error not a terminal, where the bar is
+/// hidden: a log file, a batch job): the run directory at the start, then a line as the run
+/// passes each tenth of its time (one for a step that passes several) with the time, step,
+/// last step and the estimated time left.
+struct ProgressLog {
+    /// The run's end time.
+    t_end: f64,
+    /// The next tenth to report (1 … 10).
+    next: u32,
+}
+
+impl ProgressLog {
+    /// `None` when standard error is a terminal (the bar shows the progress there).
+    fn start(dir: &Path, t_end: f64) -> Option<Self> {
+        if std::io::stderr().is_terminal() {
+            return None;
+        }
+        eprintln!("roche: running into {} to t = {t_end}", dir.display());
+        Some(Self { t_end, next: 1 })
+    }
+
+    /// A line for every tenth of the run `time` has passed.
+    fn report(&mut self, time: f64, steps: u64, dt: f64, started: Instant) {
+        if self.next > 10 || time < self.t_end * f64::from(self.next) / 10.0 {
+            return;
+        }
+        while self.next <= 10 && time >= self.t_end * f64::from(self.next) / 10.0 {
+            self.next += 1;
+        }
+        let elapsed = started.elapsed().as_secs_f64();
+        let left = elapsed * (self.t_end - time).max(0.0) / time.max(f64::MIN_POSITIVE);
+        eprintln!(
+            "roche: {:>3.0} % · t = {time:.6e} · step {steps} · dt = {dt:.3e} · {elapsed:.1} s \
+             elapsed, about {left:.1} s left",
+            100.0 * time / self.t_end
+        );
+    }
 }
 
 fn progress_bar(show: bool, t_end: f64) -> ProgressBar {

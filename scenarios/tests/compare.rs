@@ -6,7 +6,7 @@
 //! the control, ν doubled in the SPH run alone, outside that) and leaves the comparison's
 //! files. Then the scene under `roche run --solver` and `roche check`: each solver runs it,
 //! a run that names no solver is refused, and a key one solver cannot honour is refused for
-//! that solver alone.
+//! that solver alone; a run nobody watches logs its progress.
 
 use roche_io::read_summary;
 mod common;
@@ -56,6 +56,16 @@ fn a_scene_with_both_tables_runs_under_each_solver() {
         args.extend(short);
         let out = roche(dir.path(), &args);
         assert!(out.status.success(), "{solver}: {}", stderr(&out));
+        // Nobody watches (standard error is a pipe): the run says where it goes, and a line
+        // as it passes each tenth of its time (one for a step that passes several).
+        let log = stderr(&out);
+        let lines = log.matches(" % · t = ").count();
+        assert!(
+            log.contains("roche: running into runs/ring-spreading-compare/")
+                && (1..=10).contains(&lines)
+                && log.contains("100 %"),
+            "{log}"
+        );
         let run = dir.path().join("runs/ring-spreading-compare").join(solver);
         let summary = read_summary(&run.join("summary.json")).unwrap();
         assert!(summary.get("nu_ratio").is_some(), "{solver}");
