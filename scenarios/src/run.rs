@@ -107,6 +107,29 @@ pub fn run_command(
         _ => PathBuf::from(scene.output_dir()),
     };
     let dir = out.map_or(default_dir, Path::to_path_buf);
+    if let Some(snapshot) = from {
+        // A run clears its directory's snapshots first: into the directory it starts from, it
+        // would delete the run it continues.
+        let source = snapshot.parent().map(|p| {
+            if p.as_os_str().is_empty() {
+                Path::new(".")
+            } else {
+                p
+            }
+        });
+        let same = |a: &Path, b: &Path| match (a.canonicalize(), b.canonicalize()) {
+            (Ok(a), Ok(b)) => a == b,
+            _ => false,
+        };
+        if source.is_some_and(|s| same(s, &dir)) {
+            return Err(Failure::User(format!(
+                "`--from` {}: the run would write into {}, the directory of the run it starts \
+                 from, and replace that run's snapshots; choose another with --out",
+                snapshot.display(),
+                dir.display()
+            )));
+        }
+    }
     let outcome = run_scene(&scene, &path.display().to_string(), &dir, true)?;
     println!("run directory: {}", outcome.dir.display());
     for f in &outcome.summary.entries {

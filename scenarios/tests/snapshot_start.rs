@@ -84,6 +84,11 @@ fn a_run_started_from_its_snapshot_ends_where_the_uninterrupted_run_ends() {
         );
         assert!(out.status.success(), "{}", stderr(&out));
         let middle = dir.path().join(&whole).join("snap-0001.nc");
+        // Into its own run's directory, a continuation is refused before it touches a file.
+        let out = disk(&whole, &["--from", middle.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+        assert!(stderr(&out).contains("the directory of the run it starts from"));
+        assert!(dir.path().join(&whole).join("snap-0002.nc").is_file());
         let rest = format!("{name}-rest");
         let out = disk(
             &rest,
