@@ -18,6 +18,7 @@
 mod compare;
 mod failure;
 mod info;
+mod memory;
 mod plot;
 mod run;
 mod run_loop;

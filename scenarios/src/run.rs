@@ -161,6 +161,7 @@ pub fn run_scene(
              or rebuild with `--features netcdf4`"
         )));
     }
+    crate::memory::check(scene, origin).map_err(Failure::User)?;
     if scene.grid.is_some() {
         crate::grid_run::run_grid_scene(scene, origin, dir, progress, format)
     } else {

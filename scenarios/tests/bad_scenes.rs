@@ -172,3 +172,26 @@ fn check_prints_the_resolved_scene_with_defaults() {
     // ζ c h / 8 with ζ = 1, c = 0.2, h = 0.01.
     assert!(text.contains("2.500000e-4"), "{text}");
 }
+
+/// A run too large for the machine is refused before anything is allocated or written, with
+/// the estimate (1e10 cells at ~400 bytes is 4 TB, beyond any machine this runs on; it
+/// aborted with an allocation failure and a backtrace).
+#[test]
+fn a_run_too_large_for_the_machine_is_refused_with_the_estimate() {
+    let keplerian =
+        std::fs::read_to_string(workspace_root().join("scenarios/keplerian-disk.toml")).unwrap();
+    assert_rejected(
+        &keplerian,
+        &[
+            "--set",
+            "grid.mesh.n_r=100000",
+            "--set",
+            "grid.mesh.n_phi=100000",
+        ],
+        &[
+            "the run needs about 4000.0 GB",
+            "100000 x 100000 cells",
+            "available",
+        ],
+    );
+}
