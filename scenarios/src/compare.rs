@@ -43,11 +43,12 @@ pub struct SolverRun {
 /// Figures both summaries hold that are not compared: the run's bookkeeping, and the
 /// conservation figures, which each solver normalises its own way (the grid's angular
 /// momentum by `∫ Σ r |v_φ| dA`, the particles' by `|L(0)|`; mass through open edges).
-pub const NOT_COMPARED: [&str; 7] = [
+pub const NOT_COMPARED: [&str; 8] = [
     "threads",
     "steps",
     "wall_seconds",
     "setup_seconds",
+    "analysis_seconds",
     "mass_rel_drift",
     "angular_momentum_rel_drift",
     "linear_momentum_drift",

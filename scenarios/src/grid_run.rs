@@ -90,6 +90,7 @@ pub fn run_grid_scene(
             Ok(())
         },
     )?;
+    let measured = Instant::now();
     let (Some(initial), Some(last)) = (initial, last) else {
         return Err(Failure::Numerical("the run wrote no snapshot".into()));
     };
@@ -248,6 +249,12 @@ pub fn run_grid_scene(
     if let Some(s) = &superhump {
         disk_summary::push_superhump(&mut summary, s);
     }
+    summary.push(
+        "analysis_seconds",
+        measured.elapsed().as_secs_f64(),
+        "s",
+        "wall-clock time of the measurement after the integration (the plots not included)",
+    );
     roche_io::write_summary(&dir.join("summary.json"), &summary).map_err(io)?;
 
     if scene.output.plots {

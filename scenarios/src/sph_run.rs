@@ -72,6 +72,7 @@ pub fn run_sph_scene(
         },
         &mut |sim, k| write_snapshot(sim, dir, k, &meta, format, &mut ring_snaps),
     )?;
+    let measured = Instant::now();
 
     let mut summary = Summary::new();
     run_figures(
@@ -143,6 +144,12 @@ pub fn run_sph_scene(
     if let (Some(e), Some(m)) = (&extremes, &measurement) {
         disk_summary::push_light_extremes(&mut summary, e, m.mesh());
     }
+    summary.push(
+        "analysis_seconds",
+        measured.elapsed().as_secs_f64(),
+        "s",
+        "wall-clock time of the measurement after the integration (the plots not included)",
+    );
     roche_io::write_summary(&dir.join("summary.json"), &summary).map_err(io)?;
     if scene.output.plots {
         sph_figures(dir, scene, ring.as_ref(), &series, &ring_snaps).map_err(io)?;
