@@ -191,7 +191,8 @@ fn bad_grid_scenes_are_refused_with_key_value_and_range() {
             "[viscosity]\nkind = \"none\"",
             "[viscosity]\nkind = \"none\"\n[sph]\nparticles = 10\nrings = 1\nh = 0.1",
         ),
-        &["one solver per scene"],
+        // Both tables: a run must name its solver.
+        &["holds [grid] and [sph]", "--solver grid or --solver sph"],
     );
     assert_refused(
         &POLAR.replace(
